@@ -41,7 +41,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
       case_data_(std::move(case_data)),
       options_(std::move(options)),
       neighbours_(kernel_of(config)),
-      ppe_solver_(config.ppe.solver, config.ppe.tolerance, config.ppe.max_iterations),
+      ppe_solver_(config.ppe),
       progress_(10.0, std::cerr,
                 options_.quiet ? Progress::Mode::plain : Progress::Mode::automatic),
       log_(options_.out_dir) {

@@ -7,15 +7,28 @@
 
 namespace bfsph::solver {
 
-PpeSolver::PpeSolver(std::string method, double tolerance, int max_iterations)
-    : method_(std::move(method)), tolerance_(tolerance), max_iterations_(max_iterations) {
-  if (method_ != "bicgstab_ilut" && method_ != "umfpack")
+PpeSolver::PpeSolver(const PpeConfig& config)
+    : method_(config.solver), tolerance_(config.tolerance), max_iterations_(config.max_iterations) {
+  if (method_ != "bicgstab_ilut" && method_ != "bicgstab_diagonal" && method_ != "umfpack")
     throw InputError("ppe.solver = \"" + method_ + "\" is not a known solver");
-  bicgstab_.setTolerance(tolerance_);
-  bicgstab_.setMaxIterations(max_iterations_);
-  // Rows carry a unit diagonal (assemble_ppe), so a modest drop tolerance keeps ILU cheap.
-  bicgstab_.preconditioner().setDroptol(1e-4);
-  bicgstab_.preconditioner().setFillfactor(8);
+  bicgstab_ilut_.setTolerance(tolerance_);
+  bicgstab_ilut_.setMaxIterations(max_iterations_);
+  bicgstab_diagonal_.setTolerance(tolerance_);
+  bicgstab_diagonal_.setMaxIterations(max_iterations_);
+  bicgstab_ilut_.preconditioner().setDroptol(config.ilut_drop_tolerance);
+  bicgstab_ilut_.preconditioner().setFillfactor(config.ilut_fill_factor);
+}
+
+template <class Solver>
+PpeSolveStats PpeSolver::iterate(Solver& solver, const SparseMatrix& a, const Eigen::VectorXd& b,
+                                 Eigen::VectorXd& x) {
+  solver.compute(a);
+  if (solver.info() != Eigen::Success)
+    throw RunError("PPE: the preconditioner could not be built (zero pivot)");
+  x = solver.solveWithGuess(b, x);
+  PpeSolveStats stats{static_cast<int>(solver.iterations()), solver.error()};
+  stats.converged = solver.info() == Eigen::Success || stats.residual <= tolerance_;
+  return stats;
 }
 
 PpeSolveStats PpeSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b,
@@ -34,16 +47,13 @@ PpeSolveStats PpeSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b,
     x = umfpack_.solve(b);
     stats.iterations = 1;
     stats.residual = (a * x - b).norm() / bnorm;
+  } else if (method_ == "bicgstab_ilut") {
+    stats = iterate(bicgstab_ilut_, a, b, x);
   } else {
-    bicgstab_.compute(a);
-    if (bicgstab_.info() != Eigen::Success)
-      throw RunError("PPE: the incomplete LU factorisation failed (zero pivot)");
-    x = bicgstab_.solveWithGuess(b, x);
-    stats.iterations = static_cast<int>(bicgstab_.iterations());
-    stats.residual = bicgstab_.error();
+    stats = iterate(bicgstab_diagonal_, a, b, x);
   }
-  if (!std::isfinite(stats.residual) || stats.residual > std::max(tolerance_, 1e-10) * 10 ||
-      (method_ != "umfpack" && bicgstab_.info() != Eigen::Success && stats.residual > tolerance_)) {
+  if (!stats.converged || !std::isfinite(stats.residual) ||
+      stats.residual > std::max(tolerance_, 1e-10) * 10) {
     std::ostringstream os;
     os << "PPE did not converge: " << method_ << " stopped after " << stats.iterations
        << " iterations at relative residual " << stats.residual

@@ -1,12 +1,12 @@
-// A pⁿ⁺¹ = b for the non-symmetric PPE: BiCGSTAB with an incomplete LU (threshold) preconditioner,
-// warm-started from the previous pressure, or a direct sparse LU (SuiteSparse UMFPACK).
+// A pⁿ⁺¹ = b for the non-symmetric PPE: BiCGSTAB with an incomplete LU (threshold) or a diagonal
+// preconditioner, warm-started from the previous pressure, or a direct sparse LU (UMFPACK).
 #pragma once
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
-#include <memory>
 #include <string>
 
+#include "bfsph/case_config.hpp"
 #include "scheme/assemble_ppe.hpp"
 
 namespace bfsph::solver {
@@ -14,20 +14,26 @@ namespace bfsph::solver {
 struct PpeSolveStats {
   int iterations = 0;
   double residual = 0;  // ‖A p − b‖ / ‖b‖
+  bool converged = true;
 };
 
 class PpeSolver {
  public:
-  PpeSolver(std::string method, double tolerance, int max_iterations);
+  explicit PpeSolver(const PpeConfig& config);
   // x holds the warm start on entry and the solution on exit. Throws RunError on failure.
   PpeSolveStats solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x);
   const std::string& method() const { return method_; }
 
  private:
+  template <class Solver>
+  PpeSolveStats iterate(Solver& solver, const SparseMatrix& a, const Eigen::VectorXd& b,
+                        Eigen::VectorXd& x);
+
   std::string method_;
   double tolerance_;
   int max_iterations_;
-  Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_;
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilut_;
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> bicgstab_diagonal_;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> umfpack_;
   Eigen::SparseMatrix<double, Eigen::ColMajor, int> column_major_;
 };

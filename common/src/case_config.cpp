@@ -124,26 +124,26 @@ const ParameterTable<TimeConfig>& time_table() {
 }
 
 const ParameterTable<PpeConfig>& ppe_table() {
-  static const auto t = ParameterTable<PpeConfig>("ppe", "pressure Poisson equation")
-                            .real("alpha", &PpeConfig::alpha, 0.01, 0.0, 1.0,
-                                  "density-relaxation coefficient of the stabilized source term")
-                            .choice("solver", &PpeConfig::solver, "bicgstab_ilut",
-                                    {"bicgstab_ilut", "bicgstab_diagonal", "umfpack"},
-                                    "sparse linear solver")
-                            .choice("laplacian", &PpeConfig::laplacian, "sph2", {"sph2", "morris"},
-                                    "PPE Laplacian: transformed SPH(2), or the Morris baseline "
-                                    "(no h'' terms; inconsistent on disordered particles)")
-                            .real("tolerance", &PpeConfig::tolerance, 1e-8, 1e-14, 1e-2,
-                                  "relative residual tolerance of iterative solvers")
-                            .integer("max_iterations", &PpeConfig::max_iterations, 1000, 1, 100000,
-                                     "iteration limit; not converging stops the run")
-                            .real("ilut_drop_tolerance", &PpeConfig::ilut_drop_tolerance, 1e-4,
-                                  0.0, 1.0,
-                                  "bicgstab_ilut: entries below this times the row norm are "
-                                  "dropped from the incomplete factors")
-                            .integer("ilut_fill_factor", &PpeConfig::ilut_fill_factor, 8, 1, 100,
-                                     "bicgstab_ilut: factor rows keep at most this many times "
-                                     "the matrix row's entries");
+  static const auto t =
+      ParameterTable<PpeConfig>("ppe", "pressure Poisson equation")
+          .real("alpha", &PpeConfig::alpha, 0.01, 0.0, 1.0,
+                "density-relaxation coefficient of the stabilized source term")
+          .choice("solver", &PpeConfig::solver, "bicgstab_ilu0",
+                  {"bicgstab_ilu0", "bicgstab_ilut", "bicgstab_diagonal", "umfpack"},
+                  "sparse linear solver")
+          .choice("laplacian", &PpeConfig::laplacian, "sph2", {"sph2", "morris"},
+                  "PPE Laplacian: transformed SPH(2), or the Morris baseline "
+                  "(no h'' terms; inconsistent on disordered particles)")
+          .real("tolerance", &PpeConfig::tolerance, 1e-8, 1e-14, 1e-2,
+                "relative residual tolerance of iterative solvers")
+          .integer("max_iterations", &PpeConfig::max_iterations, 1000, 1, 100000,
+                   "iteration limit; not converging stops the run")
+          .real("ilut_drop_tolerance", &PpeConfig::ilut_drop_tolerance, 1e-4, 0.0, 1.0,
+                "bicgstab_ilut: entries below this times the row norm are "
+                "dropped from the incomplete factors")
+          .integer("ilut_fill_factor", &PpeConfig::ilut_fill_factor, 8, 1, 100,
+                   "bicgstab_ilut: factor rows keep at most this many times "
+                   "the matrix row's entries");
   return t;
 }
 

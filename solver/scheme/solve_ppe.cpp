@@ -9,10 +9,13 @@ namespace bfsph::solver {
 
 PpeSolver::PpeSolver(const PpeConfig& config)
     : method_(config.solver), tolerance_(config.tolerance), max_iterations_(config.max_iterations) {
-  if (method_ != "bicgstab_ilut" && method_ != "bicgstab_diagonal" && method_ != "umfpack")
+  if (method_ != "bicgstab_ilu0" && method_ != "bicgstab_ilut" && method_ != "bicgstab_diagonal" &&
+      method_ != "umfpack")
     throw InputError("ppe.solver = \"" + method_ + "\" is not a known solver");
   bicgstab_ilut_.setTolerance(tolerance_);
   bicgstab_ilut_.setMaxIterations(max_iterations_);
+  bicgstab_ilu0_.setTolerance(tolerance_);
+  bicgstab_ilu0_.setMaxIterations(max_iterations_);
   bicgstab_diagonal_.setTolerance(tolerance_);
   bicgstab_diagonal_.setMaxIterations(max_iterations_);
   bicgstab_ilut_.preconditioner().setDroptol(config.ilut_drop_tolerance);
@@ -47,6 +50,8 @@ PpeSolveStats PpeSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b,
     x = umfpack_.solve(b);
     stats.iterations = 1;
     stats.residual = (a * x - b).norm() / bnorm;
+  } else if (method_ == "bicgstab_ilu0") {
+    stats = iterate(bicgstab_ilu0_, a, b, x);
   } else if (method_ == "bicgstab_ilut") {
     stats = iterate(bicgstab_ilut_, a, b, x);
   } else {

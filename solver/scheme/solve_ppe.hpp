@@ -1,5 +1,6 @@
-// A pⁿ⁺¹ = b for the non-symmetric PPE: BiCGSTAB with an incomplete LU (threshold) or a diagonal
-// preconditioner, warm-started from the previous pressure, or a direct sparse LU (UMFPACK).
+// A pⁿ⁺¹ = b for the non-symmetric PPE: BiCGSTAB with an incomplete LU (ILU(0), threshold ILUT)
+// or a diagonal preconditioner, warm-started from the previous pressure, or a direct sparse LU
+// (UMFPACK).
 #pragma once
 
 #include <Eigen/IterativeLinearSolvers>
@@ -8,6 +9,7 @@
 
 #include "bfsph/case_config.hpp"
 #include "scheme/assemble_ppe.hpp"
+#include "scheme/ilu0_preconditioner.hpp"
 
 namespace bfsph::solver {
 
@@ -34,6 +36,7 @@ class PpeSolver {
   int max_iterations_;
   Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilut_;
   Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> bicgstab_diagonal_;
+  Eigen::BiCGSTAB<SparseMatrix, Ilu0Preconditioner> bicgstab_ilu0_;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> umfpack_;
   Eigen::SparseMatrix<double, Eigen::ColMajor, int> column_major_;
 };

@@ -44,7 +44,7 @@ TEST(CaseConfig, FillsDefaults) {
   EXPECT_EQ(c.particles.kernel, "wendland_c2");
   EXPECT_DOUBLE_EQ(c.support_radius(), 0.15);
   EXPECT_EQ(c.physics.wall, "free_slip");
-  EXPECT_EQ(c.ppe.solver, "bicgstab_ilut");
+  EXPECT_EQ(c.ppe.solver, "bicgstab_ilu0");
   ASSERT_EQ(c.fluid.size(), 1u);
   EXPECT_DOUBLE_EQ(*c.fluid[0].level, 0.2);
   EXPECT_EQ(c.geometry.bottom, dir.path() / "bed.csv");
@@ -90,7 +90,7 @@ TEST(CaseConfig, MistypedValueIsAnError) {
 
 TEST(CaseConfig, BadChoiceListsTheChoices) {
   const auto msg = error_of(std::string(minimal) + "[ppe]\nsolver = \"cg\"\n");
-  EXPECT_NE(msg.find("ppe.solver = \"cg\" is not one of bicgstab_ilut | umfpack"),
+  EXPECT_NE(msg.find("ppe.solver = \"cg\" is not one of bicgstab_ilu0 | bicgstab_ilut | bicgstab_diagonal | umfpack"),
             std::string::npos)
       << msg;
 }

@@ -1,0 +1,56 @@
+// M = L U with the sparsity pattern of A (ILU(0), Saad, Iterative Methods for Sparse Linear
+// Systems, 2nd ed., Alg. 10.4): the PPE preconditioner whose build costs one pass over the rows.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <vector>
+
+namespace bfsph::solver {
+
+// An Eigen preconditioner (analyzePattern/factorize/compute/solve) for a row-major matrix with
+// sorted column indices and a stored diagonal in every row, as assemble_ppe writes it. Unlike
+// Eigen's IncompleteLUT it allocates only on growth and never sorts, so a fresh factorisation
+// every step costs about two matrix-vector products; the particle order (columns of the lattice)
+// keeps the strongest (vertical) couplings inside the factors.
+class Ilu0Preconditioner {
+ public:
+  using Scalar = double;
+  using StorageIndex = int;
+  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
+
+  Ilu0Preconditioner() = default;
+
+  Eigen::Index rows() const { return static_cast<Eigen::Index>(diagonal_.size()); }
+  Eigen::Index cols() const { return rows(); }
+
+  Ilu0Preconditioner& analyzePattern(const Matrix&) { return *this; }
+  Ilu0Preconditioner& factorize(const Matrix& a);
+  Ilu0Preconditioner& compute(const Matrix& a) { return factorize(a); }
+
+  template <typename Rhs, typename Dest>
+  void _solve_impl(const Rhs& b, Dest& x) const {
+    x = b;
+    apply(x.data());
+  }
+
+  template <typename Rhs>
+  Eigen::Solve<Ilu0Preconditioner, Rhs> solve(const Eigen::MatrixBase<Rhs>& b) const {
+    return Eigen::Solve<Ilu0Preconditioner, Rhs>(*this, b.derived());
+  }
+
+  Eigen::ComputationInfo info() const { return info_; }
+
+ private:
+  // x ← U⁻¹ L⁻¹ x in place (L unit lower triangular).
+  void apply(double* x) const;
+
+  std::vector<int> outer_, inner_;
+  std::vector<double> values_;
+  std::vector<int> diagonal_;  // position of a_ii in values_
+  std::vector<int> position_;  // scratch: where column j sits in the current row, or -1
+  Eigen::ComputationInfo info_ = Eigen::Success;
+};
+
+}  // namespace bfsph::solver

@@ -240,9 +240,18 @@ void Solver::solve_pressure(double dt) {
   auto& pa = state_.particles;
   {
     auto t = timers_.scope("ppe_assembly");
-    const PpeInputs in{pa.kind,  state_.free_surface, surface_pressure_, divergence_,
-                       density_, reference_density_,  constants_.rho,    config_.ppe.alpha,
-                       dt};
+    const PpeInputs in{pa.kind,
+                       state_.free_surface,
+                       surface_pressure_,
+                       divergence_,
+                       density_,
+                       reference_density_,
+                       constants_.rho,
+                       config_.ppe.alpha,
+                       dt,
+                       config_.ppe.relaxation == "compression" ? 0
+                       : config_.ppe.relaxation == "interior"  ? 1
+                                                               : 2};
     std::span<const double> laplacian = transformed_.laplacian_ij();
     if (config_.ppe.laplacian == "morris") {
       morris_.compute(neighbours_, volume_);
@@ -263,6 +272,12 @@ void Solver::solve_pressure(double dt) {
   }
   for (std::size_t i = 0; i < pa.size(); ++i)
     pa.p[i] = ppe_solution_[static_cast<Eigen::Index>(i)] - rho_g * bed_.y[i];
+  if (config_.ppe.clip_negative_pressure)
+    for (std::size_t i = 0; i < pa.size(); ++i)
+      if (pa.p[i] < 0) {
+        pa.p[i] = 0;
+        ppe_solution_[static_cast<Eigen::Index>(i)] = rho_g * bed_.y[i];
+      }
 }
 
 void Solver::correct(double dt) {

@@ -138,6 +138,13 @@ const ParameterTable<PpeConfig>& ppe_table() {
                 "relative residual tolerance of iterative solvers")
           .integer("max_iterations", &PpeConfig::max_iterations, 1000, 1, 100000,
                    "iteration limit; not converging stops the run")
+          .choice("relaxation", &PpeConfig::relaxation, "compression",
+                  {"compression", "interior", "both"},
+                  "where alpha acts: on compression only; also on expansion away from the free "
+                  "surface (no surface particle in the support); or on both everywhere")
+          .boolean("clip_negative_pressure", &PpeConfig::clip_negative_pressure, false,
+                   "set p < 0 to 0 after each solve (MPS practice, Koshizuka & Oka 1996): no "
+                   "tension pulls splashes apart")
           .real("ilut_drop_tolerance", &PpeConfig::ilut_drop_tolerance, 1e-4, 0.0, 1.0,
                 "bicgstab_ilut: entries below this times the row norm are "
                 "dropped from the incomplete factors")

@@ -22,6 +22,8 @@ struct PpeInputs {
   std::span<const double> number_density;     // C_i
   std::span<const double> reference_density;  // C_i⁰: what C_i reads at rest
   double rho = 1000, alpha = 0, dt = 0;
+  // Expansion is relaxed too: 0 never, 1 where no surface particle is in the support, 2 always.
+  int relax_expansion = 0;
 };
 
 // Fills the matrix (rows sorted by column, the neighbour pattern plus the diagonal) and the

@@ -55,6 +55,8 @@ struct PpeConfig {
   std::string laplacian;  // sph2 | morris
   double tolerance = 1e-8;
   int max_iterations = 1000;
+  std::string relaxation;  // compression | interior | both
+  bool clip_negative_pressure = false;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 8;
 };

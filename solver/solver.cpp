@@ -63,6 +63,8 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
 
   if (options_.restart) {
     state_ = read_checkpoint(checkpoint_path(options_.out_dir));
+    step_log_ = read_checkpoint_log(checkpoint_path(options_.out_dir));
+    check_run_file(options_.out_dir);
     if (state_.particles.size() != case_data_.particles.size())
       throw InputError(checkpoint_path(options_.out_dir).string() +
                        ": holds a different particle set than case.h5");
@@ -103,6 +105,9 @@ RunOutcome Solver::run() {
   install_stop_handlers();
   wall_start_ = last_checkpoint_wall_ = wall_seconds();
   const double end = config_.time.end;
+  if (const auto stale = remove_stale_temporaries(options_.out_dir))
+    log_.line("removed " + std::to_string(stale) +
+              " temporary file(s) left by a run killed while writing");
   if (!options_.restart) {
     write_run_file(options_.out_dir, case_data_, case_data_.resolved_toml, omp_get_max_threads());
     write_snapshot_if_due();
@@ -344,7 +349,7 @@ void Solver::write_snapshot_if_due() {
 
 void Solver::write_checkpoint_now() {
   auto t = timers_.scope("output");
-  write_checkpoint(options_.out_dir, state_);
+  write_checkpoint(options_.out_dir, state_, step_log_);
   last_checkpoint_wall_ = wall_seconds();
 }
 

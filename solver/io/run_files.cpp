@@ -32,6 +32,50 @@ fs::path snapshot_path(const fs::path& out_dir, std::int64_t index) {
   return snapshot_dir(out_dir) / name;
 }
 
+namespace {
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The target's name if `name` is temporary_path(target)'s, else empty.
+std::string_view temporary_target(std::string_view name) {
+  const auto tmp = name.rfind(".tmp");
+  if (name.size() < 2 || name.front() != '.' || tmp == std::string_view::npos || tmp < 2 ||
+      !all_digits(name.substr(tmp + 4)))
+    return {};
+  return name.substr(1, tmp - 1);
+}
+
+bool is_snapshot_name(std::string_view name) {
+  constexpr std::string_view prefix = "snap_", suffix = ".h5";
+  return name.size() > prefix.size() + suffix.size() && name.starts_with(prefix) &&
+         name.ends_with(suffix) &&
+         all_digits(name.substr(prefix.size(), name.size() - prefix.size() - suffix.size()));
+}
+
+}  // namespace
+
+std::size_t remove_stale_temporaries(const fs::path& out_dir) {
+  std::size_t removed = 0;
+  const auto sweep = [&](const fs::path& dir, auto is_ours) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return;
+    std::vector<fs::path> stale;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const auto name = entry.path().filename().string();
+      const auto target = temporary_target(name);
+      if (!target.empty() && is_ours(target) && entry.is_regular_file(ec))
+        stale.push_back(entry.path());
+    }
+    for (const auto& p : stale)
+      if (fs::remove(p, ec)) ++removed;
+  };
+  sweep(out_dir, [](std::string_view t) { return t == "run.h5" || t == "checkpoint.h5"; });
+  sweep(snapshot_dir(out_dir), is_snapshot_name);
+  return removed;
+}
+
 // ---- run.h5 -------------------------------------------------------------------------------------
 
 namespace {
@@ -145,6 +189,10 @@ void write_run_file(const fs::path& out_dir, const CaseData& case_data,
     write_start(file, s);
     file.close();
   });
+}
+
+void check_run_file(const fs::path& out_dir) {
+  read_start(H5File::open_read(run_file_path(out_dir)));
 }
 
 void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
@@ -297,7 +345,7 @@ std::vector<fs::path> list_snapshots(const fs::path& out_dir) {
 
 // ---- checkpoint ---------------------------------------------------------------------------------
 
-void write_checkpoint(const fs::path& out_dir, const SolverState& state) {
+void write_checkpoint(const fs::path& out_dir, const SolverState& state, const StepLog& log) {
   check_state_shape(state);
   const auto& pa = state.particles;
   fs::create_directories(out_dir);
@@ -314,6 +362,11 @@ void write_checkpoint(const fs::path& out_dir, const SolverState& state) {
     file.set_attribute("/", "written", utc_timestamp());
     write_particles(file, "/particles", pa);
     file.write("/free_surface", state.free_surface);
+    file.write("/log/step", log.step);
+    file.write("/log/time", log.time);
+    file.write("/log/dt", log.dt);
+    file.write("/log/ppe_iterations", log.ppe_iterations);
+    file.write("/log/ppe_residual", log.ppe_residual);
     file.close();
   });
 }
@@ -344,6 +397,22 @@ SolverState read_checkpoint(const fs::path& path) {
     throw InputError(path.string() + ": negative step (" + std::to_string(s.step) +
                      ") or output_index (" + std::to_string(s.output_index) + ")");
   return s;
+}
+
+StepLog read_checkpoint_log(const fs::path& path) {
+  const auto file = H5File::open_read(path);
+  require_format(file, checkpoint_format, checkpoint_version);
+  StepLog log;
+  if (!file.exists("/log/step")) return log;
+  log.step = file.read_int64("/log/step");
+  log.time = file.read_doubles("/log/time");
+  log.dt = file.read_doubles("/log/dt");
+  log.ppe_iterations = file.read_int32("/log/ppe_iterations");
+  log.ppe_residual = file.read_doubles("/log/ppe_residual");
+  if (!all_equal(log.step.size(), log.time.size(), log.dt.size(), log.ppe_iterations.size(),
+                 log.ppe_residual.size()))
+    throw InputError(path.string() + ": the /log arrays have different lengths");
+  return log;
 }
 
 }  // namespace bfsph::solver

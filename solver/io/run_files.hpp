@@ -29,6 +29,13 @@ std::filesystem::path snapshot_dir(const std::filesystem::path& out_dir);
 // OUT/snapshots/snap_NNNNNN.h5 (at least six digits).
 std::filesystem::path snapshot_path(const std::filesystem::path& out_dir, std::int64_t index);
 
+// A run killed while writing (SIGKILL, power loss) leaves that file's temporary behind (see
+// bfsph/atomic_file.hpp); a checkpoint's is full size. Removes every temporary of a solver output
+// (.run.h5.tmp<pid>, .checkpoint.h5.tmp<pid>, snapshots/.snap_<digits>.h5.tmp<pid>) and returns how
+// many. Only the solver's own names: a bfsph-postprocess writing into the same folder meanwhile
+// keeps its temporaries.
+std::size_t remove_stale_temporaries(const std::filesystem::path& out_dir);
+
 // ---- run.h5 -------------------------------------------------------------------------------------
 
 // Root attributes format, version, dx, threads, started (UTC ISO 8601); /case (resolved TOML);
@@ -36,6 +43,11 @@ std::filesystem::path snapshot_path(const std::filesystem::path& out_dir, std::i
 // every non-fluid particle, with x = ξ and y = ζ + h(ξ).
 void write_run_file(const std::filesystem::path& out_dir, const CaseData& case_data,
                     const std::string& resolved_toml, int threads);
+
+// Reads OUT/run.h5 as finish_run_file will: throws InputError naming the file if it is missing,
+// truncated, foreign or of another version. A restart checks it first, so that a damaged run.h5
+// stops the restart at once instead of after the whole remaining run.
+void check_run_file(const std::filesystem::path& out_dir);
 
 // Per-step history, one entry per completed step, all five arrays the same length.
 struct StepLog {
@@ -93,11 +105,18 @@ std::vector<std::filesystem::path> list_snapshots(const std::filesystem::path& o
 
 // ---- checkpoint ---------------------------------------------------------------------------------
 
-// Writes OUT/checkpoint.h5: every field of SolverState, all particles, full double precision.
-void write_checkpoint(const std::filesystem::path& out_dir, const SolverState& state);
+// Writes OUT/checkpoint.h5: every field of SolverState, all particles, full double precision, and
+// the per-step log up to state.step (/log/..., as in run.h5), so that a run restarted after a kill
+// still ends with the whole history in run.h5, not only that of its last part.
+void write_checkpoint(const std::filesystem::path& out_dir, const SolverState& state,
+                      const StepLog& log = {});
 
 // Reads a checkpoint file back bit-identically. Throws InputError naming the file for a missing,
 // truncated, foreign, wrong-version or inconsistent file.
 SolverState read_checkpoint(const std::filesystem::path& path);
+
+// The per-step log stored with a checkpoint; empty for a checkpoint without one. Throws
+// InputError naming the file if its arrays disagree in length.
+StepLog read_checkpoint_log(const std::filesystem::path& path);
 
 }  // namespace bfsph::solver

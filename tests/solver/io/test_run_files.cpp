@@ -204,6 +204,22 @@ TEST(Checkpoint, LargeStateRoundTripsExactlyThroughCompression) {
   EXPECT_EQ(back.free_surface, state.free_surface);
 }
 
+TEST(Checkpoint, CarriesTheStepLogForARestart) {
+  testing::TempDir dir;
+  const auto state = sample_state();
+  StepLog log;
+  for (int k = 1; k <= 5; ++k) log.add(k, 0.01 * k / 3.0, 1e-3 / 3.0, k % 3, 1e-9 / k);
+  write_checkpoint(dir.path(), state, log);
+  const auto back = read_checkpoint_log(checkpoint_path(dir.path()));
+  EXPECT_EQ(back.step, log.step);
+  EXPECT_EQ(back.time, log.time);
+  EXPECT_EQ(back.dt, log.dt);
+  EXPECT_EQ(back.ppe_iterations, log.ppe_iterations);
+  EXPECT_EQ(back.ppe_residual, log.ppe_residual);
+  write_checkpoint(dir.path(), state);  // no log: an empty one, not an error
+  EXPECT_EQ(read_checkpoint_log(checkpoint_path(dir.path())).size(), 0u);
+}
+
 TEST(Checkpoint, OverwriteLeavesNoTemporaryFile) {
   testing::TempDir dir;
   auto state = sample_state();
@@ -395,6 +411,31 @@ TEST(RunFile, FinishWithoutStartOrWithBadSummaryIsARunError) {
   // The failed calls left the start file as it was.
   EXPECT_FALSE(H5File::open_read(dir.path() / "run.h5").exists("/log"));
   EXPECT_TRUE(temporary_files(dir.path()).empty());
+}
+
+TEST(RunFile, StaleTemporariesOfTheSolverAreRemovedAndNothingElse) {
+  // What a SIGKILL during a write leaves, next to names that merely look similar.
+  testing::TempDir dir;
+  const auto out = dir.path();
+  for (const char* name : {".checkpoint.h5.tmp123", ".run.h5.tmp7",
+                           "snapshots/.snap_000003.h5.tmp99", "snapshots/.snap_000004.h5.tmp1"})
+    dir.write(name, "partial");
+  const std::vector<std::string> kept{"checkpoint.h5",
+                                      "case.h5",
+                                      ".summary.json.tmp55",  // bfsph-postprocess's
+                                      ".case.h5.tmp8",        // bfsph-preprocess's
+                                      ".checkpoint.h5.tmp",   // no pid
+                                      ".checkpoint.h5.tmp12x",
+                                      "snapshots/snap_000003.h5",
+                                      "snapshots/.snap_x.h5.tmp3",
+                                      "snapshots/.notes.tmp4"};
+  for (const auto& name : kept) dir.write(name, "keep");
+  EXPECT_EQ(remove_stale_temporaries(out), 4u);
+  EXPECT_FALSE(fs::exists(out / ".checkpoint.h5.tmp123"));
+  EXPECT_FALSE(fs::exists(out / "snapshots/.snap_000003.h5.tmp99"));
+  for (const auto& name : kept) EXPECT_TRUE(fs::exists(out / name)) << name;
+  EXPECT_EQ(remove_stale_temporaries(out), 0u);
+  EXPECT_EQ(remove_stale_temporaries(out / "absent"), 0u);
 }
 
 }  // namespace

@@ -102,6 +102,23 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
 // ---- the time loop -----------------------------------------------------------------------
 
 RunOutcome Solver::run() {
+  try {
+    return time_loop();
+  } catch (const RunError& e) {
+    // A blow-up has recorded itself in fail(); an output that could not be written (a full disk,
+    // a quota) has not, and run.h5 would read as still running. Best effort: the same disk may
+    // refuse this too, and the cause on stderr matters more.
+    if (!finished_) {
+      try {
+        finish(std::string("failed: ") + e.what());
+      } catch (...) {
+      }
+    }
+    throw;
+  }
+}
+
+RunOutcome Solver::time_loop() {
   install_stop_handlers();
   wall_start_ = last_checkpoint_wall_ = wall_seconds();
   const double end = config_.time.end;
@@ -354,6 +371,7 @@ void Solver::write_checkpoint_now() {
 }
 
 void Solver::finish(const std::string& status) {
+  finished_ = true;
   progress_.finish();
   RunSummary summary;
   summary.steps = state_.step;

@@ -38,7 +38,8 @@ enum class RunOutcome { completed, interrupted };
 class Solver {
  public:
   Solver(const CaseConfig& config, CaseData case_data, SolveOptions options);
-  // Throws RunError (blow-up, solver failure) after writing the failure into run.h5 / solve.log.
+  // Throws RunError (blow-up, solver failure, an output that cannot be written) after writing the
+  // failure into run.h5 / solve.log, as far as they still take it.
   RunOutcome run();
   const SolverState& state() const { return state_; }
 
@@ -55,10 +56,12 @@ class Solver {
   void choose_next_time_step(double dt);
   void check_for_blow_up(double dt);
   void step();
+  RunOutcome time_loop();
 
   void write_snapshot_if_due();
   void write_checkpoint_now();
   void finish(const std::string& status);
+  bool finished_ = false;  // finish() was called: run.h5 holds this run's status
   [[noreturn]] void fail(const std::string& cause, std::int64_t particle);
 
   const CaseConfig config_;

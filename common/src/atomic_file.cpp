@@ -23,6 +23,17 @@ void write_atomically(const std::filesystem::path& target,
   try {
     write(tmp);
     std::filesystem::rename(tmp, target);
+  } catch (const RunError& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    // Name the file the user knows (a full disk reads "OUT/checkpoint.h5: failed to write"), not
+    // the temporary that is gone now.
+    std::string what = e.what();
+    const auto tmp_name = tmp.string(), target_name = target.string();
+    for (auto at = what.find(tmp_name); at != std::string::npos;
+         at = what.find(tmp_name, at + target_name.size()))
+      what.replace(at, tmp_name.size(), target_name);
+    throw RunError(what);
   } catch (...) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);

@@ -21,6 +21,11 @@ struct Handle {
 
 void silence_hdf5() {
   static const bool done = [] {
+    // A file whose flush or close failed (a full disk: EFBIG, ENOSPC) stays half-closed in the
+    // library, and HDF5's own atexit handler then crashes closing it (SIGSEGV in H5F__close_cb
+    // after the error message, exit 139). Every file is closed explicitly, so the handler has
+    // nothing else to do; this must come before any other HDF5 call.
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();

@@ -12,6 +12,7 @@
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
+#include "bfsph/h5_file.hpp"
 #include "density_check.hpp"
 #include "gauges.hpp"
 #include "io/run_files.hpp"
@@ -105,6 +106,12 @@ Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
     }
   }
   in.snapshots = solver::list_snapshots(out);
+  // Every file is written atomically, so a damaged one is not a run in progress but a fault:
+  // named here, before any output is written. Opening checks the header and the file's length
+  // (HDF5 refuses a file shorter than its superblock says); the data are read later.
+  if (fs::exists(solver::run_file_path(out))) solver::check_run_file(out);
+  for (const auto& path : in.snapshots)
+    require_format(H5File::open_read(path), solver::snapshot_format, solver::snapshot_version);
   return in;
 }
 

@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
                  "evenly spaced)")
       ->delimiter(',');
   app.add_flag("--no-plots", no_plots, "skip the gnuplot plots");
+  // One line, like every other error of the command (CLI11's default adds a second).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "error: " + std::string(e.what()) + " (see --help)\n";
+  });
   CLI11_PARSE(app, argc, argv);
   options.out = out_dir;
   options.plots = !no_plots;

@@ -1,5 +1,7 @@
 // bfsph-solve OUT [--threads N] [--restart] [--max-steps N]
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <filesystem>
 #include <iostream>
 
 #include "bfsph/case_config.hpp"
@@ -8,19 +10,47 @@
 #include "io/signals.hpp"
 #include "solver.hpp"
 
+namespace {
+
+// --threads 0 would silently mean "all cores" and --max-steps 0 one step: counts must be >= 1.
+// Text that is not a number is left to the conversion, which names it.
+CLI::Validator at_least_one() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        long long value = 0;
+        const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (err != std::errc() || end != text.data() + text.size() || value >= 1) return {};
+        return "must be at least 1, got " + text;
+      },
+      "INT >= 1");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"bfsph-solve: stabilized ISPH with SPH(2) in bottom-fitted coordinates"};
   bfsph::solver::SolveOptions options;
   std::string out_dir;
   app.add_option("out", out_dir, "folder written by bfsph-preprocess (holds case.h5)")->required();
-  app.add_option("--threads", options.threads, "OpenMP threads (default: all cores)");
+  app.add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
+      ->check(at_least_one());
   app.add_flag("--restart", options.restart, "continue from OUT/checkpoint.h5");
   app.add_option("--max-steps", options.max_steps,
-                 "stop after this many steps, writing a checkpoint (for chunked runs and tests)");
+                 "stop after this many steps, writing a checkpoint (for chunked runs and tests)")
+      ->check(at_least_one());
   app.add_flag("--quiet", options.quiet, "no progress line and no timing table");
+  // One line, like every other error of the command (CLI11's default adds a second).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "error: " + std::string(e.what()) + " (see --help)\n";
+  });
   CLI11_PARSE(app, argc, argv);
   options.out_dir = out_dir;
   try {
+    if (!std::filesystem::is_directory(options.out_dir))
+      throw bfsph::InputError(
+          out_dir +
+          (std::filesystem::exists(options.out_dir) ? ": not a folder" : ": no such folder") +
+          " (bfsph-preprocess CASE -o OUT writes it)");
     auto data = bfsph::read_case_file(options.out_dir / "case.h5");
     const auto config = bfsph::parse_case_text(data.resolved_toml, out_dir + "/case.h5:/case",
                                                options.out_dir, false);

@@ -1,0 +1,414 @@
+// Robustness of the real `bfsph-solve` and `bfsph-postprocess` commands (issue #7): damaged and
+// wrong-version input files, a full disk, a run that stopped early or is still running, and bad
+// command lines. The contract everywhere: one clear message naming the file or option, a non-zero
+// exit, and whatever OUT held before left exactly as it was.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bfsph/case_file.hpp"
+#include "bfsph/h5_file.hpp"
+#include "io/run_files.hpp"
+#include "temp_dir.hpp"
+
+namespace bfsph::solver {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int status = -1;  // exit status; 128 + n for a process killed by signal n (as a shell reports)
+  std::string output;
+};
+
+std::string quoted(const fs::path& p) {
+  std::string q = p.string();  // built in place: GCC 12 warns (-Wrestrict) on "'" + std::string
+  q.insert(q.begin(), '\'');
+  q.push_back('\'');
+  return q;
+}
+
+Run run_command(const std::string& command) {
+  Run r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+const std::string solve_bin = BFSPH_SOLVE, post_bin = BFSPH_POSTPROCESS;
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Every regular file under `dir` with its bytes: "left exactly as it was" is equality of this.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_bytes(e.path());
+  return files;
+}
+
+void expect_same_contents(const std::map<std::string, std::string>& before,
+                          const std::map<std::string, std::string>& after) {
+  for (const auto& [name, bytes] : after) {
+    const auto it = before.find(name);
+    if (it == before.end())
+      ADD_FAILURE() << "new file written: " << name;
+    else if (it->second != bytes)
+      ADD_FAILURE() << "file changed: " << name;
+  }
+  for (const auto& [name, bytes] : before)
+    if (!after.count(name)) ADD_FAILURE() << "file removed: " << name;
+}
+
+void expect_one_line_naming(const Run& r, const std::vector<std::string>& parts) {
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  for (const auto& part : parts)
+    EXPECT_NE(r.output.find(part), std::string::npos) << "expected \"" << part << "\" in:\n"
+                                                      << r.output;
+}
+
+// A run that has taken steps also prints its progress line (plain with --quiet); its failure
+// must still be one error line.
+void expect_one_error_line_naming(const Run& r, const std::vector<std::string>& parts) {
+  std::istringstream lines(r.output);
+  std::vector<std::string> errors;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("error: ", 0) == 0) errors.push_back(line);
+  ASSERT_EQ(errors.size(), 1u) << r.output;
+  for (const auto& part : parts)
+    EXPECT_NE(errors[0].find(part), std::string::npos) << "expected \"" << part << "\" in:\n"
+                                                       << errors[0];
+}
+
+std::string root_text(const fs::path& file, const std::string& key) {
+  return H5File::open_read(file).attribute_text("/", key);
+}
+
+// A short dam break stopped after three steps by --max-steps: case.h5, run.h5 (status "stopped
+// after --max-steps"), snapshots 0 (t = 0) and 1 (t = 0.01 s), checkpoint.h5 at step 3. A
+// checkpoint after every step (checkpoint_interval is wall-clock seconds), so the full-disk tests
+// meet the large checkpoint write on their first step.
+void make_stopped_run(const fs::path& out) {
+  const auto case_file = fs::path(BFSPH_GEOMETRIES) / "dam_break_flat" / "case.toml";
+  const auto pre = run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) +
+                               " --set particles.dx=0.0073 --set time.end=0.03"
+                               " --set time.output_interval=0.01"
+                               " --set time.checkpoint_interval=0 -o " +
+                               quoted(out));
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --max-steps 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(list_snapshots(out).size(), 2u);
+  ASSERT_TRUE(fs::is_regular_file(checkpoint_path(out)));
+}
+
+// ---- 1. damaged and wrong-version files --------------------------------------------------------
+
+enum class Damage { truncated, garbage, garbage_after_signature, foreign, future_version };
+
+const char* damage_name(Damage d) {
+  switch (d) {
+    case Damage::truncated:
+      return "truncated";
+    case Damage::garbage:
+      return "garbage";
+    case Damage::garbage_after_signature:
+      return "garbage after an HDF5 signature";
+    case Damage::foreign:
+      return "another bfsph file";
+    case Damage::future_version:
+      return "version 99";
+  }
+  return "?";
+}
+
+// `foreign` puts case.h5 in the file's place (case.h5 itself gets run.h5): a valid HDF5 file of
+// the wrong kind. `future_version` rewrites the root attribute with h5py, as a newer bfsph would
+// have written it.
+void damage(const fs::path& out, const fs::path& file, Damage d) {
+  switch (d) {
+    case Damage::truncated:
+      fs::resize_file(file, fs::file_size(file) / 2);
+      break;
+    case Damage::garbage:
+    case Damage::garbage_after_signature: {
+      std::mt19937 random(7);
+      std::string bytes(8192, '\0');
+      for (auto& c : bytes) c = static_cast<char>(random());
+      if (d == Damage::garbage_after_signature) bytes.replace(0, 8, "\x89HDF\r\n\x1a\n", 8);
+      std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+      break;
+    }
+    case Damage::foreign:
+      fs::copy_file(file.filename() == "case.h5" ? run_file_path(out) : out / "case.h5", file,
+                    fs::copy_options::overwrite_existing);
+      break;
+    case Damage::future_version: {
+      const auto r = run_command(
+          "/usr/bin/python3 -c 'import sys, h5py, numpy; "
+          "h5py.File(sys.argv[1], \"r+\").attrs[\"version\"] = numpy.int64(99)' " +
+          quoted(file));
+      ASSERT_EQ(r.status, 0) << r.output;
+      break;
+    }
+  }
+}
+
+struct DamagedInput {
+  const char* file;  // relative to OUT
+  Damage damage;
+  const char* command;  // "solve", "restart" or "postprocess"
+  const char* message;  // besides the file's path
+};
+
+// Existing tests cover a truncated case.h5 for bfsph-solve and bfsph-postprocess
+// (tests/solver/solve, tests/postprocess) and every damage of a checkpoint at the library level
+// (tests/solver/io); these are the command-level rest.
+const DamagedInput damaged_inputs[] = {
+    {"case.h5", Damage::garbage, "solve", "not an HDF5 file"},
+    {"case.h5", Damage::garbage_after_signature, "solve", ""},
+    {"case.h5", Damage::foreign, "solve", "expected \"bfsph-case\""},
+    {"case.h5", Damage::future_version, "solve", "version 99"},
+    {"case.h5", Damage::truncated, "restart", ""},
+    {"checkpoint.h5", Damage::truncated, "restart", ""},
+    {"checkpoint.h5", Damage::garbage, "restart", "not an HDF5 file"},
+    {"checkpoint.h5", Damage::garbage_after_signature, "restart", ""},
+    {"checkpoint.h5", Damage::foreign, "restart", "expected \"bfsph-checkpoint\""},
+    {"checkpoint.h5", Damage::future_version, "restart", "version 99"},
+    {"run.h5", Damage::truncated, "restart", ""},
+    {"run.h5", Damage::garbage, "restart", "not an HDF5 file"},
+    {"run.h5", Damage::foreign, "restart", "expected \"bfsph-run\""},
+    {"run.h5", Damage::future_version, "restart", "version 99"},
+    {"case.h5", Damage::garbage, "postprocess", "not an HDF5 file"},
+    {"case.h5", Damage::future_version, "postprocess", "version 99"},
+    {"run.h5", Damage::truncated, "postprocess", ""},
+    {"run.h5", Damage::garbage, "postprocess", "not an HDF5 file"},
+    {"run.h5", Damage::foreign, "postprocess", "expected \"bfsph-run\""},
+    {"run.h5", Damage::future_version, "postprocess", "version 99"},
+    {"snapshots/snap_000001.h5", Damage::truncated, "postprocess", ""},
+    {"snapshots/snap_000001.h5", Damage::garbage, "postprocess", "not an HDF5 file"},
+    {"snapshots/snap_000001.h5", Damage::foreign, "postprocess", "expected \"bfsph-snapshot\""},
+    {"snapshots/snap_000001.h5", Damage::future_version, "postprocess", "version 99"},
+};
+
+// One table, one test: the stopped run is made once and copied per entry (ctest runs each test
+// in its own process, and preprocess + solve are the expensive part).
+TEST(DamagedInput, FailsWithOneLineNamingTheFileAndChangesNothing) {
+  testing::TempDir dir;
+  const auto base = dir.path() / "base";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(base));
+  int k = 0;
+  for (const auto& bad : damaged_inputs) {
+    SCOPED_TRACE(std::string(bad.command) + " with " + bad.file + " " + damage_name(bad.damage));
+    const auto out = dir.path() / ("out" + std::to_string(k++));
+    fs::copy(base, out, fs::copy_options::recursive);
+    ASSERT_NO_FATAL_FAILURE(damage(out, out / bad.file, bad.damage));
+    const auto before = contents(out);
+    const std::string command = bad.command;
+    const auto r = command == "postprocess"
+                       ? run_command(post_bin + " " + quoted(out) + " --no-plots")
+                       : run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1" +
+                                     (command == "restart" ? " --restart" : ""));
+    EXPECT_EQ(r.status, 1) << r.output;
+    expect_one_line_naming(r, {(out / bad.file).string(), bad.message});
+    expect_same_contents(before, contents(out));
+    fs::remove_all(out);
+  }
+}
+
+// ---- 2. a full disk ----------------------------------------------------------------------------
+
+// The command under a file-size limit of `kib` KiB; SIGXFSZ ignored, so that write() fails with
+// EFBIG as on a full disk instead of killing the process.
+Run solve_with_file_limit(const fs::path& out, std::uintmax_t kib, const std::string& args) {
+  return run_command("bash -c \"trap '' XFSZ; ulimit -f " + std::to_string(kib) + "; exec " +
+                     solve_bin + " " + quoted(out) + " --quiet --threads 1 " + args + "\"");
+}
+
+std::uintmax_t kib_above(std::uintmax_t bytes) {
+  return bytes / 1024 + 1;
+}
+
+void expect_no_temporary_files(const fs::path& out) {
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_NE(e.path().filename().string().front(), '.') << "temporary file left: " << e.path();
+}
+
+TEST(FullDisk, FirstCheckpointThatDoesNotFitStopsTheRunAndKeepsTheSnapshot) {
+  // Room for run.h5 and the snapshot of t = 0, not for the checkpoint after the first step.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto first_snapshot = read_bytes(snapshot_path(out, 0));
+  const auto limit = kib_above(std::max(fs::file_size(run_file_path(out)), first_snapshot.size()));
+  ASSERT_LT(limit * 1024, fs::file_size(checkpoint_path(out)));
+  fs::remove_all(snapshot_dir(out));
+  fs::remove(checkpoint_path(out));
+  fs::remove(run_file_path(out));
+
+  const auto r = solve_with_file_limit(out, limit, "");
+  EXPECT_EQ(r.status, 3) << r.output;  // a run error, not a crash (it was SIGSEGV, 139)
+  expect_one_error_line_naming(r, {checkpoint_path(out).string() + ": ", "disk full"});
+  EXPECT_FALSE(fs::exists(checkpoint_path(out)));
+  ASSERT_EQ(list_snapshots(out).size(), 1u);
+  EXPECT_EQ(read_bytes(snapshot_path(out, 0)), first_snapshot);
+  EXPECT_NO_THROW(read_snapshot(snapshot_path(out, 0)));
+  const auto status = root_text(run_file_path(out), "status");
+  EXPECT_EQ(status.rfind("failed: ", 0), 0u) << status;
+  EXPECT_NE(status.find("disk full"), std::string::npos) << status;
+  expect_no_temporary_files(out);
+}
+
+TEST(FullDisk, RunFileThatDoesNotFitStopsBeforeAnyOutput) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  fs::remove_all(snapshot_dir(out));
+  fs::remove(checkpoint_path(out));
+  fs::remove(run_file_path(out));
+  const auto r = solve_with_file_limit(out, 8, "");
+  EXPECT_EQ(r.status, 3) << r.output;
+  expect_one_error_line_naming(r, {run_file_path(out).string() + ": ", "disk full"});
+  EXPECT_FALSE(fs::exists(run_file_path(out)));
+  EXPECT_TRUE(list_snapshots(out).empty());
+  expect_no_temporary_files(out);
+}
+
+TEST(FullDisk, RestartOnAFullDiskKeepsEveryEarlierFileAndCanBeRepeated) {
+  // The disk fills during a restart: the snapshots and the checkpoint already there must stay
+  // bit for bit, and once there is room again the same restart completes.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto before = contents(out);
+  const auto r = solve_with_file_limit(out, 24, "--restart");
+  EXPECT_EQ(r.status, 3) << r.output;
+  expect_one_error_line_naming(r, {"disk full"});
+  for (const auto& name :
+       {std::string("checkpoint.h5"), std::string("case.h5"),
+        std::string("snapshots/snap_000000.h5"), std::string("snapshots/snap_000001.h5")})
+    EXPECT_EQ(read_bytes(out / name), before.at(name)) << name << " changed";
+  for (const auto& p : list_snapshots(out)) EXPECT_NO_THROW(read_snapshot(p)) << p;
+  expect_no_temporary_files(out);
+
+  const auto again = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(root_text(run_file_path(out), "status"), "completed");
+  EXPECT_EQ(list_snapshots(out).size(), 4u);
+}
+
+// ---- 3. postprocessing a run that stopped early or is still running ---------------------------
+
+std::string summary_text(const fs::path& out) {
+  return read_bytes(out / "summary.json");
+}
+
+TEST(PartialRun, PostprocessingARunStoppedByMaxStepsUsesItsSnapshots) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto r = run_command(post_bin + " " + quoted(out) + " --no-plots");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 snapshots: 2 .vtu written"), std::string::npos) << r.output;
+  const auto summary = summary_text(out);
+  EXPECT_NE(summary.find("\"status\": \"stopped after --max-steps\""), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("\"snapshots\": 2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"steps\": 3"), std::string::npos) << summary;
+  EXPECT_TRUE(fs::is_regular_file(out / "vtk" / "particles_000001.vtu"));
+}
+
+TEST(PartialRun, PostprocessingARunWithoutFinalStatusUsesItsSnapshots) {
+  // What a killed or still-running solver leaves: run.h5 as written at the start (no status, no
+  // log) and a snapshot temporary half written.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto data = read_case_file(out / "case.h5");
+  write_run_file(out, data, data.resolved_toml, 1);
+  dir.write("out/snapshots/.snap_000002.h5.tmp4242", "half a snapshot");
+  const auto r = run_command(post_bin + " " + quoted(out) + " --no-plots");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 snapshots: 2 .vtu written"), std::string::npos) << r.output;
+  const auto summary = summary_text(out);
+  EXPECT_NE(summary.find("\"status\": \"running or killed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"snapshots\": 2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"steps\": null"), std::string::npos) << summary;
+  EXPECT_TRUE(fs::is_regular_file(out / "vtk" / "particles_000001.vtu"));
+  EXPECT_FALSE(fs::exists(out / "vtk" / "particles_000002.vtu")) << "the temporary was read";
+}
+
+// ---- 4. bad command lines ----------------------------------------------------------------------
+
+struct BadCommandLine {
+  const char* name;
+  const char* command;  // "solve" or "postprocess"
+  const char* args;     // "%OUT%" is replaced by an existing folder
+  const char* message;
+};
+
+const BadCommandLine bad_command_lines[] = {
+    {"solve_missing_folder", "solve", "%OUT%/nope", "nope: no such folder"},
+    {"solve_file_not_folder", "solve", "%OUT%/notes.txt", "notes.txt: not a folder"},
+    {"solve_folder_without_case", "solve", "%OUT%", "case.h5: no such file"},
+    {"solve_threads_zero", "solve", "%OUT% --threads 0", "--threads: must be at least 1, got 0"},
+    {"solve_threads_negative", "solve", "%OUT% --threads -2", "--threads: must be at least 1"},
+    {"solve_threads_text", "solve", "%OUT% --threads many", "--threads"},
+    {"solve_max_steps_zero", "solve", "%OUT% --max-steps 0", "--max-steps: must be at least 1"},
+    {"solve_unknown_option", "solve", "%OUT% --bogus", "--bogus"},
+    {"solve_no_folder", "solve", "--quiet", "out is required"},
+    {"solve_two_folders", "solve", "%OUT% %OUT%", "not expected"},
+    {"post_file_not_folder", "postprocess", "%OUT%/notes.txt", "notes.txt: no such run folder"},
+    {"post_unknown_option", "postprocess", "%OUT% --bogus", "--bogus"},
+    {"post_plot_times_text", "postprocess", "%OUT% --plot-times 0.1,soon", "--plot-times"},
+    {"post_no_folder", "postprocess", "--no-plots", "out is required"},
+    {"post_two_folders", "postprocess", "%OUT% %OUT%", "not expected"},
+};
+
+void PrintTo(const BadCommandLine& bad, std::ostream* os) {
+  *os << bad.name;
+}
+
+class BadCommandLineCase : public ::testing::TestWithParam<BadCommandLine> {};
+
+TEST_P(BadCommandLineCase, FailsWithOneClearMessageAndWritesNothing) {
+  const auto& bad = GetParam();
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  dir.write("out/notes.txt", "not a run folder\n");
+  std::string args = bad.args;
+  for (auto at = args.find("%OUT%"); at != std::string::npos; at = args.find("%OUT%"))
+    args.replace(at, 5, out.string());
+  const auto before = contents(out);
+  const auto r =
+      run_command((std::string(bad.command) == "solve" ? solve_bin : post_bin) + " " + args);
+  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_LT(r.status, 128) << "killed by a signal:\n" << r.output;
+  expect_one_line_naming(r, {bad.message});
+  expect_same_contents(before, contents(out));
+  EXPECT_FALSE(fs::exists(out / "nope"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Commands, BadCommandLineCase, ::testing::ValuesIn(bad_command_lines),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace bfsph::solver

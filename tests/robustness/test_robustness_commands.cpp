@@ -257,8 +257,11 @@ TEST(FullDisk, FirstCheckpointThatDoesNotFitStopsTheRunAndKeepsTheSnapshot) {
   testing::TempDir dir;
   const auto out = dir.path() / "out";
   ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
-  const auto first_snapshot = read_bytes(snapshot_path(out, 0));
-  const auto limit = kib_above(std::max(fs::file_size(run_file_path(out)), first_snapshot.size()));
+  const auto first_snapshot = read_snapshot(snapshot_path(out, 0));
+  // Slack for run.h5, rewritten with a longer status than the stopped run's.
+  const auto limit =
+      kib_above(std::max(fs::file_size(run_file_path(out)), fs::file_size(snapshot_path(out, 0)))) +
+      4;
   ASSERT_LT(limit * 1024, fs::file_size(checkpoint_path(out)));
   fs::remove_all(snapshot_dir(out));
   fs::remove(checkpoint_path(out));
@@ -269,8 +272,12 @@ TEST(FullDisk, FirstCheckpointThatDoesNotFitStopsTheRunAndKeepsTheSnapshot) {
   expect_one_error_line_naming(r, {checkpoint_path(out).string() + ": ", "disk full"});
   EXPECT_FALSE(fs::exists(checkpoint_path(out)));
   ASSERT_EQ(list_snapshots(out).size(), 1u);
-  EXPECT_EQ(read_bytes(snapshot_path(out, 0)), first_snapshot);
-  EXPECT_NO_THROW(read_snapshot(snapshot_path(out, 0)));
+  // The same values as the first run's (not the same bytes: HDF5 stores object times).
+  const auto again = read_snapshot(snapshot_path(out, 0));
+  EXPECT_EQ(again.time, first_snapshot.time);
+  EXPECT_EQ(again.id, first_snapshot.id);
+  EXPECT_EQ(again.x, first_snapshot.x);
+  EXPECT_EQ(again.p, first_snapshot.p);
   const auto status = root_text(run_file_path(out), "status");
   EXPECT_EQ(status.rfind("failed: ", 0), 0u) << status;
   EXPECT_NE(status.find("disk full"), std::string::npos) << status;
@@ -305,7 +312,7 @@ TEST(FullDisk, RestartOnAFullDiskKeepsEveryEarlierFileAndCanBeRepeated) {
   for (const auto& name :
        {std::string("checkpoint.h5"), std::string("case.h5"),
         std::string("snapshots/snap_000000.h5"), std::string("snapshots/snap_000001.h5")})
-    EXPECT_EQ(read_bytes(out / name), before.at(name)) << name << " changed";
+    EXPECT_TRUE(read_bytes(out / name) == before.at(name)) << name << " changed";
   for (const auto& p : list_snapshots(out)) EXPECT_NO_THROW(read_snapshot(p)) << p;
   expect_no_temporary_files(out);
 

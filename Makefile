@@ -7,6 +7,7 @@
 #   make cases [TEND=<s>]     every case in geometries/
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
+#   make fuzz [FUZZ_SECONDS=60]   libFuzzer on the case-file and bed-table parsers (clang; not in test)
 #   make format               clang-format every source file
 
 BUILD ?= build
@@ -14,7 +15,7 @@ JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
 CASES := $(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml)))
 
-.PHONY: deps configure build test demo case cases bench-operators bench-still-water format clean
+.PHONY: deps configure build test demo case cases bench-operators bench-still-water fuzz format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -54,8 +55,13 @@ bench-still-water: build
 bench-operators: build
 	OMP_NUM_THREADS=$(JOBS) $(BIN)/bfsph-bench-operators --json reports/operators.json | tee reports/operators.txt
 
+# Opt-in, never part of `make test`: a separate clang++ build in build-fuzz/ (tests/fuzz/).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@bash scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS) $(JOBS)
+
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-fuzz

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ BedProfile read_bed_profile(const std::filesystem::path& file, const std::string
 
 // x, z in metres; separators comma, semicolon, tab or blanks; optional header; `#` comments.
 BedProfile read_profile_table(const std::filesystem::path& file);
+// The same from a stream; `name` stands for the file in messages ("name:line: ...").
+BedProfile parse_profile_table(std::istream& in, const std::string& name);
 
 // The curves of the physical group `group` (or, without it, the lower envelope of all curves),
 // sampled along their parametrisation every `sample_spacing` metres. Models are drawn in the x-y

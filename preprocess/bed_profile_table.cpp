@@ -42,13 +42,17 @@ bool parse_number(const std::string& text, double& value) {
 BedProfile read_profile_table(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot read the bed profile");
+  return parse_profile_table(in, file.string());
+}
+
+BedProfile parse_profile_table(std::istream& in, const std::string& name) {
   BedProfile profile;
   std::string line;
   int number = 0;
   bool header_allowed = true;
   while (std::getline(in, line)) {
     ++number;
-    const std::string where = file.string() + ":" + std::to_string(number);
+    const std::string where = name + ":" + std::to_string(number);
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     auto fields = split_fields(line);
     if (fields.empty()) continue;
@@ -70,7 +74,7 @@ BedProfile read_profile_table(const std::filesystem::path& file) {
     profile.origin.push_back(where);
   }
   if (profile.x.size() < 2)
-    throw InputError(file.string() + ": the bed profile needs at least two points, found " +
+    throw InputError(name + ": the bed profile needs at least two points, found " +
                      std::to_string(profile.x.size()));
   return profile;
 }

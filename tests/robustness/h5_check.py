@@ -51,8 +51,10 @@ def same(path_a, path_b, ignore, only):
                                     f"{oa.attrs.get(k)!r} vs {ob.attrs.get(k)!r}")
             if isinstance(oa, h5py.Dataset):
                 va, vb = oa[()], ob[()]
-                if not same_bits(va, vb):
-                    diff = np.flatnonzero(np.asarray(va != vb).ravel()) if np.shape(va) == np.shape(vb) else []
+                if np.shape(va) != np.shape(vb):
+                    problems.append(f"{name}: shape {np.shape(va)} vs {np.shape(vb)}")
+                elif not same_bits(va, vb):
+                    diff = np.flatnonzero(np.asarray(va != vb).ravel())
                     problems.append(f"{name}: {len(diff)} of {np.size(va)} entries differ")
     for p in problems:
         print(f"{path_a} vs {path_b}: {p}", file=sys.stderr)

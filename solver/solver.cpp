@@ -63,6 +63,8 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
 
   if (options_.restart) {
     state_ = read_checkpoint(checkpoint_path(options_.out_dir));
+    step_log_ = read_checkpoint_log(checkpoint_path(options_.out_dir));
+    check_run_file(options_.out_dir);
     if (state_.particles.size() != case_data_.particles.size())
       throw InputError(checkpoint_path(options_.out_dir).string() +
                        ": holds a different particle set than case.h5");
@@ -100,9 +102,29 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
 // ---- the time loop -----------------------------------------------------------------------
 
 RunOutcome Solver::run() {
+  try {
+    return time_loop();
+  } catch (const RunError& e) {
+    // A blow-up has recorded itself in fail(); an output that could not be written (a full disk,
+    // a quota) has not, and run.h5 would read as still running. Best effort: the same disk may
+    // refuse this too, and the cause on stderr matters more.
+    if (!finished_) {
+      try {
+        finish(std::string("failed: ") + e.what());
+      } catch (...) {
+      }
+    }
+    throw;
+  }
+}
+
+RunOutcome Solver::time_loop() {
   install_stop_handlers();
   wall_start_ = last_checkpoint_wall_ = wall_seconds();
   const double end = config_.time.end;
+  if (const auto stale = remove_stale_temporaries(options_.out_dir))
+    log_.line("removed " + std::to_string(stale) +
+              " temporary file(s) left by a run killed while writing");
   if (!options_.restart) {
     write_run_file(options_.out_dir, case_data_, case_data_.resolved_toml, omp_get_max_threads());
     write_snapshot_if_due();
@@ -359,11 +381,12 @@ void Solver::write_snapshot_if_due() {
 
 void Solver::write_checkpoint_now() {
   auto t = timers_.scope("output");
-  write_checkpoint(options_.out_dir, state_);
+  write_checkpoint(options_.out_dir, state_, step_log_);
   last_checkpoint_wall_ = wall_seconds();
 }
 
 void Solver::finish(const std::string& status) {
+  finished_ = true;
   progress_.finish();
   RunSummary summary;
   summary.steps = state_.step;

@@ -7,6 +7,7 @@
 #   make cases [TEND=<s>]     every case in geometries/
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
+#   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
 #   make format               clang-format every source file
 
 BUILD ?= build
@@ -14,7 +15,7 @@ JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
 CASES := $(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml)))
 
-.PHONY: deps configure build test demo case cases bench-operators bench-still-water format clean
+.PHONY: deps configure build test demo case cases bench-operators bench-still-water report format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -53,6 +54,10 @@ bench-still-water: build
 
 bench-operators: build
 	OMP_NUM_THREADS=$(JOBS) $(BIN)/bfsph-bench-operators --json reports/operators.json | tee reports/operators.txt
+
+# The validation report of whatever is in runs/ (no build needed: reads the run folders).
+report:
+	@/usr/bin/python3 scripts/report.py --runs runs --geometries geometries --out reports
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -1,0 +1,392 @@
+#!/usr/bin/python3
+"""Validation report: every run folder under RUNS/ -> OUT/validation.md and OUT/plots/<case>.png.
+
+Usage: report.py [--runs runs] [--geometries geometries] [--out reports]   (what `make report` runs)
+
+One table row per run folder (case, dx, end time): fluid particles, steps, wall time,
+particle-steps per second, PPE share, status and the case's error metric(s):
+  - gauge RMSE per gauge with a gauge_depth reference (summary.json "gauges"),
+  - front RMSE Z per front_position reference (summary.json "fronts", dam_break_flat),
+  - for still-water cases (STILL_WATER_CASES) the metrics of scripts/still_water_metrics.py,
+    recomputed from the run's snapshots, H = the case's [[fluid]] level,
+  - every number in a "cavity" object of summary.json (the planned lid_driven_cavity case);
+    keys containing "error" or "rmse" are plotted.
+Whatever is absent is skipped and said so. A folder without summary.json, or with a status other
+than "completed", is still a row; a case of GEOMETRIES/ with no run folder is listed as not run.
+Per case, a log-log plot of each error metric against wall time, one point per run (labelled by
+dx), rendered by gnuplot (pngcairo, else png) with its .dat and .gp next to the PNG.
+The output depends only on RUNS/, GEOMETRIES/, the machine and the git commit (no timestamp), and
+is written under temporary names and renamed: regenerating with the same inputs gives the same
+markdown.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import tomllib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+STILL_WATER_CASES = {"still_water_bump"}
+FOLDER_RE = re.compile(r"^(?P<case>.+?)-(?P<dx>[0-9.eE+-]+?)(?:-t(?P<tend>[0-9.eE+-]+))?$")
+
+
+# ---- reading one run folder ----------------------------------------------------------------------
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f), None
+    except FileNotFoundError:
+        return None, "no summary.json"
+    except (OSError, ValueError) as e:
+        return None, f"unreadable summary.json ({e.__class__.__name__})"
+
+
+def read_toml(path):
+    try:
+        with open(path, "rb") as f:
+            return tomllib.load(f)
+    except (OSError, tomllib.TOMLDecodeError):
+        return None
+
+
+def run_h5_attrs(path):
+    """Root attributes of run.h5 (status, dx, end_time, threads, ...) or {} if absent/unreadable."""
+    if not os.path.exists(path):
+        return {}
+    try:
+        import h5py
+        with h5py.File(path, "r") as f:
+            return {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+    except Exception:  # a run still being written or a corrupt file: report, do not fail
+        return {"status": "unreadable run.h5"}
+
+
+def to_float(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return None
+
+
+def read_run(folder):
+    """Everything the report needs from one run folder; missing pieces stay None."""
+    name = os.path.basename(folder.rstrip("/"))
+    summary, summary_problem = read_json(os.path.join(folder, "summary.json"))
+    resolved = read_toml(os.path.join(folder, "case.resolved.toml"))
+    attrs = run_h5_attrs(os.path.join(folder, "run.h5"))
+    m = FOLDER_RE.match(name)
+    run = dict(folder=folder, name=name, summary=summary, resolved=resolved, metrics=[],
+               notes=[])
+    # case, dx, end time: the resolved case is authoritative, then run.h5, then the folder name
+    run["case"] = ((resolved or {}).get("case", {}).get("name") or (summary or {}).get("case")
+                   or (m.group("case") if m else name))
+    run["dx"] = ((resolved or {}).get("particles", {}).get("dx") or to_float(attrs.get("dx"))
+                 or (to_float(m.group("dx")) if m else None))
+    run["t_end"] = ((resolved or {}).get("time", {}).get("end") or to_float(attrs.get("end_time"))
+                    or (to_float(m.group("tend")) if m and m.group("tend") else None))
+    run["threads"] = attrs.get("threads")
+    if summary is None:
+        what = summary_problem + " (not postprocessed)"
+        if attrs.get("status"):
+            what += f"; run.h5: {attrs['status']}"
+        elif not os.path.exists(os.path.join(folder, "run.h5")):
+            what += "; no run.h5 (not solved)"
+        run["status"] = what
+    else:
+        run["status"] = summary.get("status") or "unknown"
+    s = summary or {}
+    for key in ("fluid_particles", "steps", "wall_seconds", "particle_steps_per_second",
+                "ppe_solve_share", "last_time_s"):
+        run[key] = s.get(key)
+    run["ok"] = run["status"] == "completed"
+    if run["t_end"] and run["last_time_s"] is not None \
+            and run["last_time_s"] < run["t_end"] * (1 - 1e-9):
+        run["ok"] = False
+        run["status"] += f" (only to t = {run['last_time_s']:g} s)"
+    collect_metrics(run)
+    return run
+
+
+def add_metric(run, label, value, unit="", plot=True):
+    run["metrics"].append(dict(label=label, value=value, unit=unit, plot=plot))
+
+
+def collect_metrics(run):
+    s = run["summary"] or {}
+    for g in s.get("gauges") or []:
+        if "rmse_m" in g:
+            ref = g.get("reference_label") or "reference"
+            add_metric(run, f"gauge {g.get('name')} RMSE vs {ref}", g.get("rmse_m"), "m")
+        else:
+            run["notes"].append(f"gauge {g.get('name')}: no reference (max depth "
+                                f"{fmt(g.get('max_depth_m'))} m)")
+    for f in s.get("fronts") or []:
+        add_metric(run, f"front RMSE Z vs {f.get('reference_label')}", f.get("rmse_Z"))
+    if run["case"] in STILL_WATER_CASES:
+        still_water(run)
+    cavity = s.get("cavity")
+    if isinstance(cavity, dict):
+        for key, value in flatten(cavity):
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                add_metric(run, f"cavity {key}", value,
+                           plot=("error" in key.lower() or "rmse" in key.lower()))
+    elif cavity is not None:
+        run["notes"].append("cavity block is not an object: ignored")
+
+
+def flatten(d, prefix=""):
+    for k, v in d.items():
+        if isinstance(v, dict):
+            yield from flatten(v, f"{prefix}{k}.")
+        else:
+            yield f"{prefix}{k}", v
+
+
+def still_water(run):
+    fluids = (run["resolved"] or {}).get("fluid") or []
+    levels = [f.get("level") for f in fluids if f.get("type") == "level"]
+    if len(levels) != 1 or len(fluids) != 1:
+        run["notes"].append("still-water metrics: need exactly one [[fluid]] level in "
+                            "case.resolved.toml")
+        return
+    try:
+        import still_water_metrics
+        m = still_water_metrics.metrics(run["folder"], float(levels[0]))
+    except Exception as e:  # no snapshots, no case.h5, no h5py: say so and go on
+        run["notes"].append(f"still-water metrics unavailable: {e}")
+        return
+    add_metric(run, "still water max |u|/sqrt(gH)", m["speed"])
+    add_metric(run, "still water max |p - rho g (H - y)|/(rho g H)", m["pressure"])
+    add_metric(run, "still water surface spread / dx", m["surface_dx"])
+    add_metric(run, "still water min zeta", m["zeta"], "m", plot=False)
+    run["notes"].append("still-water targets " + ("met" if m["ok"] else "MISSED")
+                        + f" (H = {float(levels[0]):g} m, {m['snapshots']} snapshots)")
+
+
+# ---- formatting -----------------------------------------------------------------------------------
+
+def fmt(v, digits=3):
+    if v is None:
+        return "—"
+    if isinstance(v, float) and not math.isfinite(v):
+        return str(v)
+    if isinstance(v, int) and not isinstance(v, bool):
+        return str(v)
+    return f"{v:.{digits}g}"
+
+
+def fmt_int(v):
+    return "—" if v is None else f"{int(v):,}".replace(",", " ")
+
+
+def md_escape(text):
+    return str(text).replace("|", "\\|")
+
+
+def machine():
+    info = {}
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True, check=True).stdout
+        for line in out.splitlines():
+            key, _, value = line.partition(":")
+            info[key.strip()] = value.strip()
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    model = info.get("Model name", "unknown CPU (lscpu unavailable)")
+    cpus = info.get("CPU(s)", str(os.cpu_count() or "?"))
+    try:
+        cores = int(info["Core(s) per socket"]) * int(info.get("Socket(s)", "1"))
+        cores = f"{cores} cores, {cpus} CPUs"
+    except (KeyError, ValueError):
+        cores = f"{cpus} CPUs"
+    return f"{model}, {cores}"
+
+
+def git_commit(repo):
+    try:
+        head = subprocess.run(["git", "-C", repo, "rev-parse", "HEAD"], capture_output=True,
+                              text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", repo, "status", "--porcelain",
+                                "--untracked-files=no"], capture_output=True, text=True,
+                               check=True).stdout.strip()
+        return head + (" (with uncommitted changes)" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+
+
+# ---- plots ----------------------------------------------------------------------------------------
+
+def series_of(case_runs):
+    """{series label: [(wall_seconds, value, dx), ...]} of the plottable metrics of one case."""
+    end_times = {r["t_end"] for r in case_runs}
+    series = {}
+    for r in case_runs:
+        for m in r["metrics"]:
+            if not m["plot"]:
+                continue
+            label = m["label"] + (f" [{m['unit']}]" if m["unit"] else "")
+            if len(end_times) > 1:
+                label += f" (t_end = {fmt(r['t_end'])} s)"
+            series.setdefault(label, [])
+            v, w = m["value"], r["wall_seconds"]
+            if isinstance(v, (int, float)) and v > 0 and isinstance(w, (int, float)) and w > 0:
+                series[label].append((w, v, r["dx"]))
+    return {k: sorted(v) for k, v in series.items() if v}
+
+
+def gnuplot_quote(text):
+    return '"' + str(text).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def plot_case(case, series, plot_dir):
+    """Writes <case>.dat/.gp and renders <case>.png; returns None or the reason it did not."""
+    if not series:
+        return "no error metric with a positive value and a wall time"
+    gnuplot = shutil.which("gnuplot")
+    dat, gp, png = (f"{case}.{ext}" for ext in ("dat", "gp", "png"))
+    with open(os.path.join(plot_dir, dat), "w") as f:
+        for k, (label, points) in enumerate(series.items()):
+            f.write(f"# index {k}: {label}\n# wall_s error dx_m\n")
+            for w, v, dx in points:
+                f.write(f"{w:.10g} {v:.10g} {fmt(dx, 6)}\n")
+            f.write("\n\n")
+    plots = []
+    widest = max(range(len(series)), key=lambda k: len(list(series.values())[k]))
+    for k, label in enumerate(series):
+        plots.append(f"{gnuplot_quote(dat)} index {k} using 1:2 with linespoints pt 7 lw 2 "
+                     f"title {gnuplot_quote(label)}")
+        if k == widest:  # the dx labels once, on the series with the most runs
+            plots.append(f"{gnuplot_quote(dat)} index {k} using 1:2:(sprintf('dx %s', "
+                         f"stringcolumn(3))) with labels offset 1,0.7 font ',8' notitle")
+    script = "\n".join([
+        f"# speed versus error of {case}: rerun with `gnuplot {gp}` in this folder",
+        "set terminal TERMINAL noenhanced size 900,600",
+        f"set output {gnuplot_quote(png)}",
+        "set logscale xy",
+        "set format y '%.0e'",
+        "set xlabel 'wall time [s]'",
+        "set ylabel 'error (units in validation.md)'",
+        f"set title {gnuplot_quote(case + ': error against wall time, one point per dx')}",
+        "set key below vertical",
+        "set grid",
+        "set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1",
+        "plot " + ", \\\n     ".join(plots), ""])
+    if gnuplot is None:
+        with open(os.path.join(plot_dir, gp), "w") as f:
+            f.write(script.replace("TERMINAL", "pngcairo"))
+        return "gnuplot not installed (the .dat and .gp are written)"
+    problem = None
+    for terminal in ("pngcairo", "png"):
+        with open(os.path.join(plot_dir, gp), "w") as f:
+            f.write(script.replace("TERMINAL", terminal))
+        r = subprocess.run([gnuplot, gp], cwd=plot_dir, capture_output=True, text=True)
+        if r.returncode == 0 and os.path.getsize(os.path.join(plot_dir, png)) > 0:
+            return None
+        problem = (r.stderr.strip().splitlines() or ["no output"])[-1]
+    return f"gnuplot failed: {problem}"
+
+
+# ---- the report -----------------------------------------------------------------------------------
+
+def sort_key(r):
+    return (r["case"], r["t_end"] if r["t_end"] is not None else math.inf,
+            -(r["dx"] or 0), r["name"])
+
+
+def write_report(runs_dir, geometries_dir, out_dir, repo):
+    folders = sorted(os.path.join(runs_dir, d) for d in os.listdir(runs_dir)
+                     if not d.startswith(".") and os.path.isdir(os.path.join(runs_dir, d))) \
+        if os.path.isdir(runs_dir) else []
+    runs = sorted((read_run(f) for f in folders), key=sort_key)
+    cases = sorted(d for d in os.listdir(geometries_dir)
+                   if os.path.isfile(os.path.join(geometries_dir, d, "case.toml"))) \
+        if os.path.isdir(geometries_dir) else []
+    run_cases = sorted({r["case"] for r in runs})
+
+    os.makedirs(out_dir, exist_ok=True)
+    plot_tmp = tempfile.mkdtemp(prefix=".plots.", dir=out_dir)
+    plot_problem = {}
+    for case in run_cases:
+        plot_problem[case] = plot_case(case, series_of([r for r in runs if r["case"] == case]),
+                                       plot_tmp)
+
+    rel_runs = os.path.relpath(runs_dir, out_dir)
+    L = ["# Validation report", "",
+         f"Generated by `make report` (`scripts/report.py`) from the run folders in "
+         f"`{rel_runs}/`; rerun it to regenerate this file and `plots/`.", "",
+         f"- **Machine:** {machine()}",
+         f"- **Git commit:** `{git_commit(repo)}` (of the tree that generated the report; the "
+         f"runs do not record the commit that produced them)",
+         f"- **Run folders:** {len(runs)} "
+         f"({sum(r['ok'] for r in runs)} completed to their end time, "
+         f"{sum(not r['ok'] for r in runs)} missing, failed or incomplete)", ""]
+    L += ["## Runs", "",
+          "| case | dx [m] | end time [s] | fluid particles | steps | wall [s] | threads | "
+          "particle-steps/s | PPE share | status | error metric | folder |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        metrics = [f"{md_escape(m['label'])} = {fmt(m['value'])}{(' ' + m['unit']) if m['unit'] else ''}"
+                   for m in r["metrics"]] + [md_escape(n) for n in r["notes"]]
+        status = r["status"] if r["ok"] else f"**{r['status']}**"
+        share = r["ppe_solve_share"]
+        L.append("| " + " | ".join([
+            md_escape(r["case"]), fmt(r["dx"], 6), fmt(r["t_end"], 6),
+            fmt_int(r["fluid_particles"]), fmt_int(r["steps"]),
+            "—" if r["wall_seconds"] is None else f"{r['wall_seconds']:.1f}",
+            fmt(r["threads"]), fmt_int(r["particle_steps_per_second"]),
+            "—" if share is None else f"{100 * share:.0f} %", md_escape(status),
+            "<br>".join(metrics) if metrics else "no error metric",
+            f"[`{md_escape(r['name'])}`]({rel_runs}/{r['name']}/)"]) + " |")
+    if not runs:
+        L.append("| (no run folders) | | | | | | | | | | | |")
+    not_run = [c for c in cases if c not in run_cases]
+    L += ["", "## Cases without a run", ""]
+    L += [f"- `{c}`: no folder in `{rel_runs}/` (`make case NAME={c}`)" for c in not_run] \
+        or ["(none: every case in `geometries/` has at least one run folder)"]
+    L += ["", "## Speed versus error", "",
+          "Per case, each error metric against wall time (log-log), one point per run labelled by "
+          "its dx; the plot's data and gnuplot script are next to it in `plots/`.", ""]
+    for case in run_cases:
+        L.append(f"### {case}")
+        L.append("")
+        if plot_problem[case] is None:
+            L.append(f"![{case}: error against wall time](plots/{case}.png)")
+        else:
+            L.append(f"No plot: {plot_problem[case]}.")
+        L.append("")
+
+    plot_dir = os.path.join(out_dir, "plots")
+    if os.path.isdir(plot_dir):
+        shutil.rmtree(plot_dir)
+    os.rename(plot_tmp, plot_dir)
+    os.chmod(plot_dir, 0o755)
+    md = os.path.join(out_dir, "validation.md")
+    with open(md + ".tmp", "w") as f:
+        f.write("\n".join(L))
+    os.replace(md + ".tmp", md)
+    return md, runs
+
+
+def main(argv=None):
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--runs", default=os.path.join(here, "runs"))
+    p.add_argument("--geometries", default=os.path.join(here, "geometries"))
+    p.add_argument("--out", default=os.path.join(here, "reports"))
+    a = p.parse_args(argv)
+    md, runs = write_report(os.path.abspath(a.runs), os.path.abspath(a.geometries),
+                            os.path.abspath(a.out), here)
+    print(f"report: {md} ({len(runs)} run folders, "
+          f"{sum(not r['ok'] for r in runs)} missing, failed or incomplete)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,7 @@
+# Tests of the Python scripts in scripts/ (unittest, /usr/bin/python3 with numpy and h5py).
+find_program(BFSPH_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT BFSPH_PYTHON3)
+  find_program(BFSPH_PYTHON3 python3 REQUIRED)
+endif()
+add_test(NAME scripts.report COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py)
+set_tests_properties(scripts.report PROPERTIES TIMEOUT 60)

@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""scripts/report.py on a synthetic runs folder: the table rows, the missing and failed runs, the
+cavity block, the plot (a real PNG with both resolutions) and that a rerun gives the same file."""
+import json, os, subprocess, sys, tempfile, unittest
+
+REPORT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
+                      "report.py")
+
+
+def summary(case, particles, steps, wall, rmse, status="completed", last=1.0, **extra):
+    s = {"case": case, "status": status, "snapshots": 11, "first_time_s": 0, "last_time_s": last,
+         "fluid_particles": particles, "steps": steps, "wall_seconds": wall,
+         "particle_steps_per_second": particles * steps / wall, "ppe_solve_share": 0.25,
+         "gauges": [{"name": "G1", "x_m": 1.0, "max_depth_m": 0.2, "arrival_sim_s": 0.5,
+                     "reference_label": "measured", "reference_file": "r.csv",
+                     "reference_points": 10, "rmse_m": rmse, "mean_diff_m": 0.0,
+                     "arrival_exp_s": 0.5},
+                    {"name": "G2", "x_m": 2.0, "max_depth_m": 0.1, "arrival_sim_s": None}],
+         "column_width_m": None, "fronts": []}
+    s.update(extra)
+    return s
+
+
+class ReportTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        root = cls.tmp.name
+        runs, geo = os.path.join(root, "runs"), os.path.join(root, "geometries")
+        for name, s in [("flume-0.02-t1", summary("flume", 1000, 50, 2.0, 0.012)),
+                        ("flume-0.01-t1", summary("flume", 4000, 100, 16.0, 0.006)),
+                        ("cavity-0.01-t1", summary("cavity", 900, 10, 1.0, 0.1,
+                                                status="failed: NaN at step 10", last=0.2,
+                                                cavity={"u_rmse_vs_ghia": 0.05, "Re": 100}))]:
+            os.makedirs(os.path.join(runs, name))
+            with open(os.path.join(runs, name, "summary.json"), "w") as f:
+                json.dump(s, f)
+        os.makedirs(os.path.join(runs, "flume-0.005-t1"))  # preprocessed at most: no summary
+        for case in ("flume", "unrun_case"):
+            os.makedirs(os.path.join(geo, case))
+            open(os.path.join(geo, case, "case.toml"), "w").close()
+        cls.out = os.path.join(root, "reports")
+        cls.cmd = [sys.executable, REPORT, "--runs", runs, "--geometries", geo, "--out", cls.out]
+        subprocess.run(cls.cmd, check=True, capture_output=True)
+        with open(os.path.join(cls.out, "validation.md")) as f:
+            cls.md = f.read()
+        cls.rows = {line.split("|")[-2].strip(): [c.strip() for c in line.split("|")[1:-1]]
+                    for line in cls.md.splitlines() if line.startswith("| ") and "`" in line}
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def row(self, folder):
+        return next(v for k, v in self.rows.items() if k.startswith(f"[`{folder}`]"))
+
+    def test_completed_rows(self):
+        case, dx, tend, particles, steps, wall, threads, rate, ppe, status, metric, _ = \
+            self.row("flume-0.02-t1")
+        self.assertEqual((case, dx, tend, particles, steps, wall), ("flume", "0.02", "1",
+                                                                    "1 000", "50", "2.0"))
+        self.assertEqual((rate, ppe, status), ("25 000", "25 %", "completed"))
+        self.assertIn("gauge G1 RMSE vs measured = 0.012 m", metric)
+        self.assertIn("gauge G2: no reference", metric)
+        self.assertIn("gauge G1 RMSE vs measured = 0.006 m", self.row("flume-0.01-t1")[10])
+
+    def test_rows_sorted_coarse_first(self):
+        order = [k for k in self.rows if "flume-" in k]
+        self.assertEqual([k.split("`")[1] for k in order],
+                         ["flume-0.02-t1", "flume-0.01-t1", "flume-0.005-t1"])
+
+    def test_missing_and_failed_runs_are_listed(self):
+        self.assertIn("no summary.json", self.row("flume-0.005-t1")[9])
+        self.assertEqual(self.row("flume-0.005-t1")[1], "0.005")  # from the folder name
+        failed = self.row("cavity-0.01-t1")
+        self.assertIn("**failed: NaN at step 10 (only to t = 0.2 s)**", failed[9])
+        self.assertIn("cavity u_rmse_vs_ghia = 0.05", failed[10])
+        self.assertIn("cavity Re = 100", failed[10])
+        self.assertIn("`unrun_case`: no folder", self.md)
+        self.assertIn("**Run folders:** 4 (2 completed to their end time, 2 missing, failed or "
+                      "incomplete)", self.md)
+
+    def test_machine_and_commit(self):
+        self.assertRegex(self.md, r"\*\*Machine:\*\* .+, \d+ (cores|CPUs)")
+        self.assertIn("**Git commit:**", self.md)
+
+    def test_plot(self):
+        png = os.path.join(self.out, "plots", "flume.png")
+        self.assertIn("![flume: error against wall time](plots/flume.png)", self.md)
+        with open(png, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        with open(os.path.join(self.out, "plots", "flume.dat")) as f:
+            points = [l.split() for l in f if l.strip() and not l.startswith("#")]
+        self.assertEqual(points, [["2", "0.012", "0.02"], ["16", "0.006", "0.01"]])
+        # the cavity error is plotted, its Reynolds number is not
+        with open(os.path.join(self.out, "plots", "cavity.dat")) as f:
+            text = f.read()
+        self.assertIn("u_rmse_vs_ghia", text)
+        self.assertNotIn("cavity Re", text)
+
+    def test_rerun_is_identical(self):
+        subprocess.run(self.cmd, check=True, capture_output=True)
+        with open(os.path.join(self.out, "validation.md")) as f:
+            self.assertEqual(f.read(), self.md)
+        self.assertEqual(sorted(os.listdir(self.out)), ["plots", "validation.md"])
+
+
+if __name__ == "__main__":
+    unittest.main()

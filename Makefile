@@ -8,6 +8,7 @@
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
+#   make new-case NAME=<name> BED=<profile.csv or CAD file>   scaffold geometries/<name>/
 #   make format               clang-format every source file
 
 BUILD ?= build
@@ -15,7 +16,7 @@ JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
 CASES := $(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml)))
 
-.PHONY: deps configure build test demo case cases bench-operators bench-still-water report format clean
+.PHONY: deps configure build test demo case cases bench-operators bench-still-water report new-case format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -58,6 +59,13 @@ bench-operators: build
 # The validation report of whatever is in runs/ (no build needed: reads the run folders).
 report:
 	@/usr/bin/python3 scripts/report.py --runs runs --geometries geometries --out reports
+
+# A new case from a bed file (a CAD bed needs the built bfsph-preprocess: `make build` first).
+BED ?=
+new-case:
+	@$(if $(filter command line,$(origin NAME)),,$(error make new-case needs NAME=<name>))
+	@$(if $(BED),,$(error make new-case needs BED=<profile.csv or CAD file>))
+	@/usr/bin/python3 scripts/new_case.py "$(NAME)" "$(BED)" --geometries geometries --preprocess $(BIN)/bfsph-preprocess
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -5,3 +5,6 @@ if(NOT BFSPH_PYTHON3)
 endif()
 add_test(NAME scripts.report COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py)
 set_tests_properties(scripts.report PROPERTIES TIMEOUT 60)
+add_test(NAME scripts.new_case
+  COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_new_case.py $<TARGET_FILE:bfsph-preprocess>)
+set_tests_properties(scripts.new_case PROPERTIES TIMEOUT 60)

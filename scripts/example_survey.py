@@ -1,0 +1,35 @@
+#!/usr/bin/python3
+"""A synthetic surveyed bed profile for the README's "Importing your own bathymetry": a 4 m reach,
+one point every 2 cm, a sand bar 0.15 m high (Gaussian, e-folding half-width 0.5 m, at x = 2 m) on
+a bed sloping 1 % down to the right, plus survey noise of 4 mm standard deviation
+(numpy default_rng(2026): every run writes the same file).
+Usage: example_survey.py OUT.csv            write the profile
+       example_survey.py --error OUT...     for preprocess outputs OUT/bottom.csv: how far the
+                                            smoothed bed h is from the noise-free one"""
+import sys
+import numpy as np
+
+
+def true_bed(x):
+    return 0.04 - 0.01 * x + 0.15 * np.exp(-((x - 2.0) / 0.5) ** 2)
+
+
+if len(sys.argv) > 2 and sys.argv[1] == "--error":
+    print("output: smoothing_length, |h - noise-free bed| rms and max, bar crest h - true crest")
+    for out in sys.argv[2:]:
+        d = np.genfromtxt(out + "/bottom.csv", delimiter=",", names=True)
+        err = d["h"] - true_bed(d["x"])
+        with open(out + "/case.resolved.toml") as f:
+            s = next(l.split("=")[1].split("#")[0].strip() for l in f
+                     if l.startswith("smoothing_length"))
+        print(f"{out}: smoothing_length = {s} m, rms {np.sqrt(np.mean(err ** 2)) * 1000:.1f} mm, "
+              f"max {np.abs(err).max() * 1000:.1f} mm, crest "
+              f"{(d['h'].max() - true_bed(d['x']).max()) * 1000:+.1f} mm")
+    sys.exit(0)
+
+x = np.round(np.arange(0, 4.0 + 1e-9, 0.02), 2)
+z = true_bed(x) + np.random.default_rng(2026).normal(0.0, 0.004, x.size)
+with open(sys.argv[1], "w") as f:
+    f.write("# synthetic survey (scripts/example_survey.py): station and bed elevation, metres\n")
+    f.write("station,elevation\n")
+    f.writelines(f"{a:.2f},{b:.4f}\n" for a, b in zip(x, z))

@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "bed_profile.hpp"
-
 #include "bfsph/case_config.hpp"
 #include "bfsph/error.hpp"
 #include "preprocess.hpp"
@@ -28,8 +27,8 @@ int print_bed_extent(const std::string& file, const std::string& group) {
     if (length > 0) profile = bfsph::read_bed_profile(file, group, length / 4000);
   }
   const auto [z_min, z_max] = std::minmax_element(profile.z.begin(), profile.z.end());
-  std::cout << "x_min = " << shortest(profile.x.front()) << "\nx_max = "
-            << shortest(profile.x.back()) << "\nz_min = " << shortest(*z_min)
+  std::cout << "x_min = " << shortest(profile.x.front())
+            << "\nx_max = " << shortest(profile.x.back()) << "\nz_min = " << shortest(*z_min)
             << "\nz_max = " << shortest(*z_max) << "\npoints = " << profile.x.size() << "\n";
   return 0;
 }

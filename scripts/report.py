@@ -93,7 +93,8 @@ def read_run(folder):
                     or (to_float(m.group("tend")) if m and m.group("tend") else None))
     run["threads"] = attrs.get("threads")
     if summary is None:
-        what = summary_problem + " (not postprocessed)"
+        what = summary_problem + (" (not postprocessed)" if summary_problem.startswith("no ")
+                                  else "")
         if attrs.get("status"):
             what += f"; run.h5: {attrs['status']}"
         elif not os.path.exists(os.path.join(folder, "run.h5")):

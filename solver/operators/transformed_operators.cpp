@@ -17,8 +17,6 @@ void TransformedOperators::update(const Sph2Geometry& geometry, std::span<const 
     throw std::invalid_argument("TransformedOperators: dh/d2h size mismatch");
   nl_ = &nl;
   const std::size_t pairs = nl.pair_count();
-  gradient_x_ij_.resize(pairs);
-  gradient_y_ij_.resize(pairs);
   laplacian_ij_.resize(pairs);
 
   const auto& sph2 = geometry.second_derivatives();
@@ -30,6 +28,23 @@ void TransformedOperators::update(const Sph2Geometry& geometry, std::span<const 
   const auto s_xizeta = sph2.weight_xizeta_ij();
   const auto offsets = nl.offsets();
   const auto ni = static_cast<std::int64_t>(n);
+  // Over a flat bed (h ≡ 0) the transformation is the identity: the gradient weights are the
+  // computational plane's own (no copy) and the Laplacian is s^ξξ + s^ζζ, so a flat scene pays
+  // nothing for the bottom-fitted terms.
+  bool flat = true;
+  for (std::size_t i = 0; i < n && flat; ++i) flat = dh[i] == 0 && d2h[i] == 0;
+  flat_ = flat;
+  if (flat) {
+    gradient_x_view_ = g_xi;
+    gradient_y_view_ = g_zeta;
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < pairs; ++k) laplacian_ij_[k] = s_xixi[k] + s_zetazeta[k];
+    return;
+  }
+  gradient_x_ij_.resize(pairs);
+  gradient_y_ij_.resize(pairs);
+  gradient_x_view_ = gradient_x_ij_;
+  gradient_y_view_ = gradient_y_ij_;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < ni; ++i) {
     const double dh_i = dh[i], d2h_i = d2h[i], c_zetazeta = 1.0 + dh_i * dh_i;
@@ -45,8 +60,8 @@ void TransformedOperators::update(const Sph2Geometry& geometry, std::span<const 
 void TransformedOperators::gradient(std::span<const double> phi, std::span<double> dphi_dx,
                                     std::span<double> dphi_dy) const {
   if (nl_ == nullptr) throw std::logic_error("TransformedOperators used before update");
-  apply_stencil(*nl_, gradient_x_ij_, phi, dphi_dx);
-  apply_stencil(*nl_, gradient_y_ij_, phi, dphi_dy);
+  apply_stencil(*nl_, gradient_x_view_, phi, dphi_dx);
+  apply_stencil(*nl_, gradient_y_view_, phi, dphi_dy);
 }
 
 void TransformedOperators::divergence(std::span<const double> u, std::span<const double> v,
@@ -66,7 +81,7 @@ void TransformedOperators::divergence(std::span<const double> u, std::span<const
     double sum = 0.0;
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const auto j = neighbours[k];
-      sum += gradient_x_ij_[k] * (u[j] - u[i]) + gradient_y_ij_[k] * (v[j] - v[i]);
+      sum += gradient_x_view_[k] * (u[j] - u[i]) + gradient_y_view_[k] * (v[j] - v[i]);
     }
     div[i] = sum;
   }

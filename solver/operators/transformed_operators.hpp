@@ -25,8 +25,10 @@ class TransformedOperators {
   void update(const Sph2Geometry& geometry, std::span<const double> dh, std::span<const double> d2h,
               FirstDerivative first = FirstDerivative::corrected_gradient);
 
-  std::span<const double> gradient_x_ij() const { return gradient_x_ij_; }
-  std::span<const double> gradient_y_ij() const { return gradient_y_ij_; }
+  std::span<const double> gradient_x_ij() const { return gradient_x_view_; }
+  std::span<const double> gradient_y_ij() const { return gradient_y_view_; }
+  // True when h′ = h″ = 0 at every particle: the gradient is the computational-plane one itself.
+  bool flat() const { return flat_; }
   std::span<const double> laplacian_ij() const { return laplacian_ij_; }
 
   void gradient(std::span<const double> phi, std::span<double> dphi_dx,
@@ -39,6 +41,8 @@ class TransformedOperators {
  private:
   const NeighbourList* nl_ = nullptr;
   std::vector<double> gradient_x_ij_, gradient_y_ij_, laplacian_ij_;
+  std::span<const double> gradient_x_view_, gradient_y_view_;
+  bool flat_ = false;
 };
 
 }  // namespace bfsph::operators

@@ -130,6 +130,34 @@ TEST(TransformedOperators, LaplacianWeightsEqualCDotDHat) {
   }
 }
 
+// Over h ≡ 0 the operators are the computational plane's own: the gradient weights are the same
+// array (nothing copied or combined) and the Laplacian is ∂ξξ + ∂ζζ of SPH(2).
+TEST(TransformedOperators, FlatBedUsesTheComputationalPlaneWeightsThemselves) {
+  const double dx = 1.0 / 20;
+  auto particles = test::make_lattice(20, 20, dx, 0.2, 7);
+  NeighbourList nl;
+  nl.set_kernel(Kernel::from_spacing(dx));
+  nl.build(particles.xi, particles.zeta);
+  Sph2Geometry geometry;
+  geometry.update(nl, particles.volume);
+  const std::vector<double> zero(particles.xi.size(), 0.0);
+  TransformedOperators ops;
+  ops.update(geometry, zero, zero);
+  ASSERT_TRUE(ops.flat());
+  EXPECT_EQ(ops.gradient_x_ij().data(), geometry.gradient().weight_xi_ij().data());
+  EXPECT_EQ(ops.gradient_y_ij().data(), geometry.gradient().weight_zeta_ij().data());
+  const auto lap = ops.laplacian_ij();
+  const auto xx = geometry.second_derivatives().weight_xixi_ij();
+  const auto zz = geometry.second_derivatives().weight_zetazeta_ij();
+  for (std::size_t k = 0; k < lap.size(); ++k) ASSERT_DOUBLE_EQ(lap[k], xx[k] + zz[k]);
+  // A bed anywhere non-flat switches the combination back on.
+  std::vector<double> dh = zero;
+  dh[3] = 1e-3;
+  ops.update(geometry, dh, zero);
+  EXPECT_FALSE(ops.flat());
+  EXPECT_NE(ops.gradient_x_ij().data(), geometry.gradient().weight_xi_ij().data());
+}
+
 // Errors of the physical gradient and Laplacian for φ = eˣ sin y, y = ζ + h(ξ); ∇²φ = 0, so the
 // Laplacian error is measured against the size of its terms, ‖φ_xx‖ = ‖φ‖.
 std::pair<double, double> smooth_field_errors(std::size_t n_side, double jitter,

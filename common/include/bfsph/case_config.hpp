@@ -56,7 +56,7 @@ struct PpeConfig {
   double tolerance = 1e-8;
   int max_iterations = 1000;
   std::string relaxation;  // compression | interior | both
-  bool clip_negative_pressure = false;
+  bool clip_negative_pressure = true;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 8;
 };

@@ -294,9 +294,12 @@ void Solver::solve_pressure(double dt) {
   }
   for (std::size_t i = 0; i < pa.size(); ++i)
     pa.p[i] = ppe_solution_[static_cast<Eigen::Index>(i)] - rho_g * bed_.y[i];
+  // Fluid only: wall and dummy values are extrapolations of q, and above the water line their
+  // p = q − ρgy < 0 is what keeps the hydrostatic gradient exact there (clipping them moved still
+  // water at 0.37 √(gH)).
   if (config_.ppe.clip_negative_pressure)
     for (std::size_t i = 0; i < pa.size(); ++i)
-      if (pa.p[i] < 0) {
+      if (pa.kind[i] == 0 && pa.p[i] < 0) {
         pa.p[i] = 0;
         ppe_solution_[static_cast<Eigen::Index>(i)] = rho_g * bed_.y[i];
       }

@@ -6,6 +6,7 @@
 #   make case NAME=<case> [DX=<m>] [TEND=<s>]   one case of geometries/ into runs/<case>-<dx>/
 #   make cases [TEND=<s>]     every case in geometries/
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
+#   make alpha-sweep          ppe.alpha over still water and a coarse dam break -> reports/alpha_sweep.md
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
 #   make fuzz [FUZZ_SECONDS=60]   libFuzzer on the case-file and bed-table parsers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
@@ -17,7 +18,7 @@ JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
 CASES := $(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml)))
 
-.PHONY: deps configure build test demo case cases bench-operators bench-still-water fuzz report new-case format clean
+.PHONY: deps configure build test demo case cases bench-operators bench-still-water alpha-sweep fuzz report new-case format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -56,6 +57,10 @@ bench-still-water: build
 
 bench-operators: build
 	OMP_NUM_THREADS=$(JOBS) $(BIN)/bfsph-bench-operators --json reports/operators.json | tee reports/operators.txt
+
+# The ppe.alpha sweep (still water and the L/dx = 20 dam break per alpha) -> reports/alpha_sweep.*
+alpha-sweep: build
+	@/usr/bin/python3 scripts/alpha_sweep.py $(BIN) runs/alpha_sweep
 
 # Opt-in, never part of `make test`: a separate clang++ build in build-fuzz/ (tests/fuzz/).
 FUZZ_SECONDS ?= 60

@@ -18,33 +18,16 @@
 
 #include "bfsph/case_file.hpp"
 #include "io/run_files.hpp"
+#include "run_command.hpp"
 #include "temp_dir.hpp"
 
 namespace bfsph {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int status;
-  std::string output;
-};
-
-CommandResult run(const std::string& command) {
-  CommandResult r{0, ""};
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  r.status = WEXITSTATUS(pclose(pipe));
-  return r;
-}
-
-std::string quoted(const fs::path& p) {
-  std::string q = p.string();  // built in place: GCC 12 warns (-Wrestrict) on "'" + std::string
-  q.insert(q.begin(), '\'');
-  q.push_back('\'');
-  return q;
-}
+using CommandResult = testing::CommandRun;
+using testing::quoted;
+const auto run = testing::run_command;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

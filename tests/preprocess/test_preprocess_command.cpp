@@ -13,25 +13,17 @@
 
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
+#include "run_command.hpp"
 #include "temp_dir.hpp"
 
 namespace bfsph {
 namespace {
 
-struct Run {
-  int status;
-  std::string output;
-};
+using Run = testing::CommandRun;
 
 Run run_preprocess(const std::filesystem::path& case_file, const std::filesystem::path& out) {
-  const std::string cmd = std::string(BFSPH_PREPROCESS) + " '" + case_file.string() + "' -o '" +
-                          out.string() + "' 2>&1";
-  Run r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  r.status = WEXITSTATUS(pclose(pipe));
-  return r;
+  return testing::run_command(std::string(BFSPH_PREPROCESS) + " " + testing::quoted(case_file) +
+                              " -o " + testing::quoted(out));
 }
 
 class LibraryCase : public ::testing::TestWithParam<std::string> {};
@@ -86,13 +78,18 @@ const char* good_case =
     "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n";
 
 const BadInput bad_inputs[] = {
-    {"missing_bed", "bed.csv", nullptr, good_case, "case.toml:2: geometry.bottom = \"bed.csv\": no such file"},
-    {"unsupported_extension", "bed.shp", "0,0\n1,0\n", good_case, "unsupported bed file extension \".shp\""},
-    {"malformed_line", "bed.csv", "x,z\n0,0\n0.5;;0\n1,0\n", good_case, "bed.csv:3: expected two numbers"},
+    {"missing_bed", "bed.csv", nullptr, good_case,
+     "case.toml:2: geometry.bottom = \"bed.csv\": no such file"},
+    {"unsupported_extension", "bed.shp", "0,0\n1,0\n", good_case,
+     "unsupported bed file extension \".shp\""},
+    {"malformed_line", "bed.csv", "x,z\n0,0\n0.5;;0\n1,0\n", good_case,
+     "bed.csv:3: expected two numbers"},
     {"nan", "bed.csv", "0,0\n0.5,NaN\n1,0\n", good_case, "bed.csv:2: non-finite value"},
     {"one_point", "bed.csv", "0,0\n", good_case, "at least two points, found 1"},
-    {"overhang", "bed.csv", "0,0\n0.6,0.1\n0.5,0.2\n1,0\n", good_case, "bed.csv:3: the bed is not a function of x (an overhang)"},
-    {"short_bed", "bed.csv", "0,0\n0.8,0\n", good_case, "the bed covers x in [0, 0.8] but the domain is [0, 1]"},
+    {"overhang", "bed.csv", "0,0\n0.6,0.1\n0.5,0.2\n1,0\n", good_case,
+     "bed.csv:3: the bed is not a function of x (an overhang)"},
+    {"short_bed", "bed.csv", "0,0\n0.8,0\n", good_case,
+     "the bed covers x in [0, 0.8] but the domain is [0, 1]"},
     {"steep_bed", "bed.csv", "0,0\n0.5,0.9\n1,0\n", good_case, "above geometry.max_slope = 1"},
     {"empty_water", "bed.csv", "0,0\n1,0\n",
      "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
@@ -103,7 +100,8 @@ const BadInput bad_inputs[] = {
      "[[fluid]]\ntype = \"level\"\nlevel = 0.01\nx0 = 0.0\nx1 = 0.5\n",
      "particles.dx = 0.05 leaves no fluid particle"},
     {"unknown_key", "bed.csv", "0,0\n1,0\n",
-     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\nrho = 1000\n"
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\nrho = "
+     "1000\n"
      "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
      "case.toml:7: unknown key particles.rho"},
     {"mistyped_key", "bed.csv", "0,0\n1,0\n",
@@ -113,7 +111,9 @@ const BadInput bad_inputs[] = {
     {"bad_cad", "bed.geo", "Point(1) = {0, 0, 0;\n", good_case, "bed.geo"},
 };
 
-void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+void PrintTo(const BadInput& bad, std::ostream* os) {
+  *os << bad.name;
+}
 
 class BadInputCase : public ::testing::TestWithParam<BadInput> {};
 

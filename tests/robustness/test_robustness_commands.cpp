@@ -18,35 +18,16 @@
 #include "bfsph/case_file.hpp"
 #include "bfsph/h5_file.hpp"
 #include "io/run_files.hpp"
+#include "run_command.hpp"
 #include "temp_dir.hpp"
 
 namespace bfsph::solver {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Run {
-  int status = -1;  // exit status; 128 + n for a process killed by signal n (as a shell reports)
-  std::string output;
-};
-
-std::string quoted(const fs::path& p) {
-  std::string q = p.string();  // built in place: GCC 12 warns (-Wrestrict) on "'" + std::string
-  q.insert(q.begin(), '\'');
-  q.push_back('\'');
-  return q;
-}
-
-Run run_command(const std::string& command) {
-  Run r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
+using Run = testing::CommandRun;
+using testing::quoted;
+using testing::run_command;
 
 const std::string solve_bin = BFSPH_SOLVE, post_bin = BFSPH_POSTPROCESS;
 

@@ -21,35 +21,16 @@
 #include "bfsph/case_file.hpp"
 #include "bfsph/h5_file.hpp"
 #include "io/run_files.hpp"
+#include "run_command.hpp"
 #include "temp_dir.hpp"
 
 namespace bfsph::solver {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Run {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-std::string quoted(const fs::path& p) {
-  std::string q = "'";
-  q += p.string();
-  q += "'";
-  return q;
-}
-
-Run run_command(const std::string& command) {
-  Run r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Run = testing::CommandRun;
+using testing::quoted;
+using testing::run_command;
 
 Run preprocess(const fs::path& case_file, const fs::path& out,
                const std::vector<std::string>& sets = {}) {

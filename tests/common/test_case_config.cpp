@@ -90,8 +90,9 @@ TEST(CaseConfig, MistypedValueIsAnError) {
 
 TEST(CaseConfig, BadChoiceListsTheChoices) {
   const auto msg = error_of(std::string(minimal) + "[ppe]\nsolver = \"cg\"\n");
-  EXPECT_NE(msg.find("ppe.solver = \"cg\" is not one of bicgstab_ilut | umfpack"),
-            std::string::npos)
+  EXPECT_NE(
+      msg.find("ppe.solver = \"cg\" is not one of bicgstab_ilut | bicgstab_diagonal | umfpack"),
+      std::string::npos)
       << msg;
 }
 

@@ -133,8 +133,8 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
 
   const WaterRegions water = build_water_regions(c, bed, fine_spacing(c));
   r.water_area = water.area;
-  Lattice lattice{c.geometry.x_min, c.geometry.x_max, dx,
-                  r.wall_layers, c.geometry.height, c.particles.fit_surface};
+  Lattice lattice{c.geometry.x_min,        c.geometry.x_max, dx, r.wall_layers, c.geometry.height,
+                  c.particles.fit_surface, c.geometry.lid};
   SeedResult seeded = seed_particles(water, bed, lattice);
   if (seeded.particles.count(ParticleKind::fluid) == 0)
     throw InputError(c.source.string() + ": particles.dx = " + format_real(dx) +

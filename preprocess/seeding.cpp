@@ -13,6 +13,7 @@ SeedResult seed_particles(const WaterRegions& water, const CubicSpline& bed,
     columns[static_cast<std::size_t>(i)] = lattice.x_min + (static_cast<double>(i) + 0.5) * dx;
   const auto crossings = column_crossings(water, columns);
 
+  const double lid_zeta = std::ceil(lattice.height / dx - 1e-9) * dx;
   SeedResult out;
   Particles& pa = out.particles;
   std::int64_t next_id = 0;
@@ -21,7 +22,9 @@ SeedResult seed_particles(const WaterRegions& water, const CubicSpline& bed,
     const double h = bed.value(xi);
     const auto& ys = crossings[c];
     for (std::size_t k = 0; k + 1 < ys.size(); k += 2) {
-      const double zeta_lo = std::max(0.0, ys[k] - h), zeta_hi = ys[k + 1] - h;
+      const double zeta_lo = std::max(0.0, ys[k] - h);
+      // Water above a lid would sit inside its wall layers: the lid clips it like the bed does.
+      const double zeta_hi = lattice.lid ? std::min(ys[k + 1] - h, lid_zeta) : ys[k + 1] - h;
       out.max_depth = std::max(out.max_depth, zeta_hi);
       if (lattice.fit_surface) {
         // The interval holds round(L/dx) particles spaced L/N apart: the top cell then ends on
@@ -58,6 +61,17 @@ SeedResult seed_particles(const WaterRegions& water, const CubicSpline& bed,
       pa.add(next_id++, kind, xi, -(static_cast<double>(k) + 0.5) * dx, dx * dx);
     }
   }
+  // The lid mirrors the bed layers at ζ = height, across the side walls' tops as well, so the
+  // upper corner particles see a full support just as the lower ones do.
+  if (lattice.lid)
+    for (long i = -layers; i < nx + layers; ++i) {
+      const double xi = lattice.x_min + (static_cast<double>(i) + 0.5) * dx;
+      const bool inside = i >= 0 && i < nx;
+      for (long k = 0; k < layers; ++k) {
+        const auto kind = inside && k == 0 ? ParticleKind::wall : ParticleKind::dummy;
+        pa.add(next_id++, kind, xi, out.height + (static_cast<double>(k) + 0.5) * dx, dx * dx);
+      }
+    }
   for (long j = 0; j < rows; ++j) {
     const double zeta = (static_cast<double>(j) + 0.5) * dx;
     for (long m = 0; m < layers; ++m) {

@@ -64,7 +64,10 @@ const ParameterTable<GeometryConfig>& geometry_table() {
           .real("max_slope", &GeometryConfig::max_slope, 1.0, 0.0, 10.0,
                 "largest |dh/dx| accepted after smoothing")
           .real("cad_sample_spacing", &GeometryConfig::cad_sample_spacing, 0.0, 0.0, 1e3,
-                "spacing of samples along CAD curves [m]; 0 = dx/8");
+                "spacing of samples along CAD curves [m]; 0 = dx/8")
+          .boolean("lid", &GeometryConfig::lid, false,
+                   "close the domain with wall + dummy layers above zeta = height (a lid that "
+                   "follows the bed); needs height > 0 and free_surface.detection = \"none\"");
   return t;
 }
 
@@ -98,7 +101,9 @@ const ParameterTable<PhysicsConfig>& physics_table() {
           .real("manning_n", &PhysicsConfig::manning_n, 0.0, 0.0, 0.2,
                 "Manning's n [s m^-1/3], with friction = \"manning\"")
           .real("roughness_ks", &PhysicsConfig::roughness_ks, 0.0, 0.0, 1.0,
-                "Nikuradse roughness k_s [m], with friction = \"nikuradse\"");
+                "Nikuradse roughness k_s [m], with friction = \"nikuradse\"")
+          .real("lid_velocity", &PhysicsConfig::lid_velocity, 0.0, -1e3, 1e3,
+                "tangential (+x) velocity of the lid walls [m/s], with geometry.lid = true");
   return t;
 }
 
@@ -151,8 +156,9 @@ const ParameterTable<FreeSurfaceConfig>& free_surface_table() {
   static const auto t =
       ParameterTable<FreeSurfaceConfig>("free_surface", "free-surface detection")
           .choice("detection", &FreeSurfaceConfig::detection, "divergence",
-                  {"divergence", "number_density"},
-                  "criterion: position divergence or number density")
+                  {"divergence", "number_density", "none"},
+                  "criterion: position divergence or number density; none = no free surface "
+                  "(a closed domain, geometry.lid = true: pressure fixed up to a constant)")
           .real("threshold", &FreeSurfaceConfig::threshold, 1.75, 0.0, 2.0,
                 "candidates: divergence of position below this (2 inside), or for number_density "
                 "C/C0 below half of it; confirmed by an empty scan region along the normal "
@@ -201,8 +207,9 @@ const ParameterTable<ReferenceConfig>& reference_table() {
   static const auto t =
       ParameterTable<ReferenceConfig>("reference", "measured data to compare with (repeatable)")
           .choice("quantity", &ReferenceConfig::quantity, "gauge_depth",
-                  {"gauge_depth", "front_position"},
-                  "gauge_depth: columns t_s, depth_m; front_position: columns T, Z")
+                  {"gauge_depth", "front_position", "cavity_u", "cavity_v"},
+                  "gauge_depth: columns t_s, depth_m; front_position: columns T, Z; cavity_u: "
+                  "y, u_Re<Re> (u/U on x = mid); cavity_v: x, v_Re<Re> (v/U on y = mid)")
           .text("gauge", &ReferenceConfig::gauge, "", "gauge name, for gauge_depth")
           .path("file", &ReferenceConfig::file, true, "CSV file with a header line")
           .text("label", &ReferenceConfig::label, "measured", "legend label");
@@ -259,6 +266,16 @@ void validate(CaseConfig& c, const std::string& file) {
     fail("physics.friction = \"manning\" needs physics.manning_n > 0");
   if (c.physics.friction == "nikuradse" && !(c.physics.roughness_ks > 0))
     fail("physics.friction = \"nikuradse\" needs physics.roughness_ks > 0");
+  // A closed box has no free surface, and a free surface needs an open top: the combinations that
+  // mean something are lid + "none" and no lid + a detection criterion.
+  const bool no_surface = c.free_surface.detection == "none";
+  if (g.lid && !no_surface)
+    fail("geometry.lid = true closes the domain: set free_surface.detection = \"none\"");
+  if (!g.lid && no_surface)
+    fail("free_surface.detection = \"none\" needs a closed domain (geometry.lid = true)");
+  if (g.lid && !(g.height > 0))
+    fail("geometry.lid = true needs geometry.height > 0 (the lid's zeta)");
+  if (!g.lid && c.physics.lid_velocity != 0) fail("physics.lid_velocity needs geometry.lid = true");
   if (c.fluid.empty()) fail("no [[fluid]] region: the case has no water");
   for (std::size_t k = 0; k < c.fluid.size(); ++k) {
     auto& f = c.fluid[k];

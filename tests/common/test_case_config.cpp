@@ -147,6 +147,26 @@ TEST(CaseConfig, ReferenceMustNameADeclaredGauge) {
 namespace bfsph {
 namespace {
 
+TEST(CaseConfig, ALidAndNoFreeSurfaceGoTogether) {
+  const std::string closed = std::string(minimal) + "[free_surface]\ndetection = \"none\"\n";
+  // A lid needs detection = "none" and a height; "none" needs a lid; a lid velocity needs a lid.
+  const auto with_geometry = [](const std::string& extra, const std::string& tail) {
+    std::string text = minimal;
+    text.replace(text.find("x_max = 1.0\n"), 12, "x_max = 1.0\n" + extra);
+    return text + tail;
+  };
+  const std::string none = "[free_surface]\ndetection = \"none\"\n";
+  EXPECT_NE(error_of(with_geometry("lid = true\nheight = 1.0\n", "")).find("detection"),
+            std::string::npos);
+  EXPECT_NE(error_of(closed).find("geometry.lid = true"), std::string::npos);
+  EXPECT_NE(error_of(with_geometry("lid = true\n", none)).find("height"), std::string::npos);
+  EXPECT_NE(error_of(std::string(minimal) + "[physics]\nlid_velocity = 1.0\n").find("lid"),
+            std::string::npos);
+  EXPECT_EQ(error_of(with_geometry("lid = true\nheight = 1.0\n",
+                                   none + "[physics]\nlid_velocity = 1.0\n")),
+            "");
+}
+
 TEST(CaseConfig, OverridesReplaceKeysAndAreValidated) {
   testing::TempDir dir;
   dir.write("bed.csv", "0,0\n1,0\n");

@@ -56,6 +56,34 @@ TEST(WaterRegions, LevelOverASillFillsBelowTheLevelAndAboveTheBed) {
   }
 }
 
+TEST(Seeding, ALidClipsTheWaterAndAddsLayersAboveTheTopLikeTheBed) {
+  // Water up to 0.5 m under a lid at ζ = 0.3 m: the fluid stops at the lid, which gets as many
+  // layers (wall first, then dummy) as the bed, across the side walls' tops as well.
+  const auto s = sill_case("[[fluid]]\ntype = \"level\"\nlevel = 0.5\nx0 = 0.0\nx1 = 4.0\n", 0.02);
+  const auto water = build_water_regions(s.config, s.bed, 0.005);
+  const int layers = 3;
+  Lattice lattice{0, 4, 0.02, layers, 0.3, true, true};
+  const auto seeded = seed_particles(water, s.bed, lattice);
+  lattice.lid = false;
+  const auto open = seed_particles(water, s.bed, lattice);
+  const auto& pa = seeded.particles;
+  std::size_t above = 0, above_wall = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    if (pa.kind[i] == 0) EXPECT_LT(pa.zeta[i], 0.3) << i;
+    if (pa.kind[i] != 0 && pa.zeta[i] > 0.3) {
+      ++above;
+      above_wall += pa.kind[i] == 1;
+      EXPECT_GE(pa.xi[i], -layers * 0.02);
+      EXPECT_LE(pa.xi[i], 4 + layers * 0.02);
+    }
+  }
+  const std::size_t columns = 200;
+  EXPECT_EQ(above, (columns + 2 * layers) * layers);
+  EXPECT_EQ(above_wall, columns);
+  // Without the lid the water keeps its level (more fluid) and nothing sits above ζ = 0.3 but it.
+  EXPECT_GT(open.particles.count(ParticleKind::fluid), pa.count(ParticleKind::fluid));
+}
+
 TEST(Seeding, ParticleCountMatchesAreaWithinOneRowAcrossSpacings) {
   for (double dx : {0.05, 0.025, 0.0125}) {
     const auto s =

@@ -25,6 +25,7 @@ struct GeometryConfig {
   double smoothing_length = 0;    // support radius of the bed smoothing kernel; 0 = interpolate
   double max_slope = 1;           // refuse beds steeper than this |h'|
   double cad_sample_spacing = 0;  // CAD curve sampling; 0 = dx/8
+  bool lid = false;               // wall + dummy layers above ζ = height: a closed domain
 };
 
 struct ParticlesConfig {
@@ -40,6 +41,7 @@ struct PhysicsConfig {
   std::string wall;      // free_slip | no_slip
   std::string friction;  // none | manning | nikuradse
   double manning_n = 0, roughness_ks = 0;
+  double lid_velocity = 0;  // tangential velocity of the lid walls (+x)
 };
 
 struct TimeConfig {
@@ -60,7 +62,7 @@ struct PpeConfig {
 };
 
 struct FreeSurfaceConfig {
-  std::string detection;  // divergence | number_density
+  std::string detection;  // divergence | number_density | none
   double threshold = 1.75;
   double certain_threshold = 1.45;
 };
@@ -85,7 +87,7 @@ struct GaugeConfig {
 };
 
 struct ReferenceConfig {
-  std::string quantity;  // gauge_depth | front_position
+  std::string quantity;  // gauge_depth | front_position | cavity_u | cavity_v
   std::string gauge;     // for gauge_depth
   std::filesystem::path file;
   std::string label;

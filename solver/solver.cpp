@@ -2,10 +2,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "bfsph/error.hpp"
@@ -55,6 +57,8 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
                 c.geometry.height,
                 c.particles.wall_layers,
                 c.physics.wall == "no_slip"};
+  constants_.lid = c.geometry.lid;
+  constants_.lid_velocity = c.physics.lid_velocity;
   if (c.physics.friction == "manning")
     bed_roughness_ = roughness_from_manning(c.physics.manning_n, c.physics.g);
   else if (c.physics.friction == "nikuradse")
@@ -80,7 +84,9 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     v->assign(n, 0.0);
   const auto& pa = state_.particles;
   volume_ = pa.volume;
-  wall_side_ = classify_walls(pa.xi, pa.zeta, pa.kind, c.geometry.x_min, c.geometry.x_max);
+  wall_side_ =
+      classify_walls(pa.xi, pa.zeta, pa.kind, c.geometry.x_min, c.geometry.x_max,
+                     c.geometry.lid ? c.geometry.height : std::numeric_limits<double>::infinity());
   bed_.update(case_data_.bottom, pa.xi, pa.zeta, pa.kind, true);
   c0_ = lattice_number_density(neighbours_.kernel(), c.particles.dx);
   // Reference number density: a column fitted to the surface starts slightly denser or sparser
@@ -185,6 +191,12 @@ void Solver::update_operators() {
 void Solver::detect_surface() {
   auto t = timers_.scope("operators");
   auto& pa = state_.particles;
+  if (config_.free_surface.detection == "none") {
+    // A closed domain pays nothing for detection; surface_pressure_ stays 0, unused.
+    no_free_surface(pa.size(), surface_);
+    state_.free_surface = surface_.flag;
+    return;
+  }
   detect_free_surface(neighbours_, colour_volume_, pa.kind, bed_.dh, config_.free_surface.threshold,
                       config_.free_surface.certain_threshold,
                       config_.free_surface.detection == "number_density"
@@ -207,7 +219,7 @@ void Solver::set_wall_velocities() {
   auto& pa = state_.particles;
   if (constants_.nu > 0)
     wall_velocity(neighbours_, wall_extrapolation_, wall_side_, bed_.dh, constants_.no_slip, pa.u,
-                  pa.v);
+                  pa.v, constants_.lid_velocity);
 }
 
 void Solver::predict(double dt) {
@@ -232,7 +244,7 @@ void Solver::predict(double dt) {
   // surge tip (wall ahead of and below the fluid, none above) the corrected gradient of that step
   // in u reads as ∂u/∂x < 0 — a spurious compression that drives the tip and ejects particles.
   wall_velocity(neighbours_, wall_extrapolation_, wall_side_, bed_.dh, constants_.no_slip, u_star_,
-                v_star_);
+                v_star_, constants_.lid_velocity);
   transformed_.divergence(u_star_, v_star_, divergence_);
 }
 
@@ -256,8 +268,23 @@ void Solver::solve_pressure(double dt) {
   ppe_solution_.resize(static_cast<Eigen::Index>(pa.size()));
   for (std::size_t i = 0; i < pa.size(); ++i)
     ppe_solution_[static_cast<Eigen::Index>(i)] = pa.p[i] + rho_g * bed_.y[i];
+  // No surface row couples to the fluid (a closed domain): q is fixed only up to a constant.
+  const bool closed = std::none_of(state_.free_surface.begin(), state_.free_surface.end(),
+                                   [](std::int32_t f) { return f != 0; });
   try {
-    last_ppe_ = ppe_solver_.solve(ppe_matrix_, ppe_rhs_, ppe_solution_);
+    if (closed) {
+      for (std::size_t i = 0; i < pa.size(); ++i) scratch_a_[i] = rho_g * bed_.y[i];
+      const ClosedPpeInputs in{pa.kind,   wall_extrapolation_.has_fluid, volume_, pa.xi, pa.zeta,
+                               scratch_a_};
+      const auto laplacian =
+          config_.ppe.laplacian == "morris" ? morris_.weight_ij() : transformed_.laplacian_ij();
+      last_ppe_ =
+          closed_ppe_
+              .solve(ppe_solver_, neighbours_, laplacian, in, ppe_matrix_, ppe_rhs_, ppe_solution_)
+              .stats;
+    } else {
+      last_ppe_ = ppe_solver_.solve(ppe_matrix_, ppe_rhs_, ppe_solution_);
+    }
   } catch (const RunError& e) {
     fail(e.what(), -1);
   }

@@ -17,6 +17,7 @@
 #include "operators/sph2_geometry.hpp"
 #include "operators/transformed_operators.hpp"
 #include "scheme/assemble_ppe.hpp"
+#include "scheme/closed_domain_ppe.hpp"
 #include "scheme/free_surface.hpp"
 #include "scheme/scheme_context.hpp"
 #include "scheme/solve_ppe.hpp"
@@ -76,6 +77,7 @@ class Solver {
   FreeSurface surface_;
   WallExtrapolation wall_extrapolation_;
   PpeSolver ppe_solver_;
+  ClosedDomainPpe closed_ppe_;
   SparseMatrix ppe_matrix_;
   Eigen::VectorXd ppe_rhs_, ppe_solution_;
   double c0_ = 1;

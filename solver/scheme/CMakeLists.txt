@@ -8,6 +8,7 @@ add_library(bfsph_solver STATIC
   predictor.cpp
   assemble_ppe.cpp
   solve_ppe.cpp
+  closed_domain_ppe.cpp
   corrector.cpp
   particle_shifting.cpp
   particle_motion.cpp

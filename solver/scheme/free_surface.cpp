@@ -83,6 +83,15 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
   out.count = count;
 }
 
+void no_free_surface(std::size_t n, FreeSurface& out) {
+  for (auto* v : {&out.position_divergence, &out.normal_x, &out.normal_y, &out.normal_xi,
+                  &out.normal_zeta, &out.depth})
+    v->assign(n, 0.0);
+  out.flag.assign(n, 0);
+  out.candidate.assign(n, 0);
+  out.count = 0;
+}
+
 void surface_depth(std::span<const double> volume, double dx, FreeSurface& fs) {
   const auto n = fs.flag.size();
 #pragma omp parallel for schedule(static)

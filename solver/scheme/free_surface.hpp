@@ -30,6 +30,10 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
                          double threshold, double certain_threshold,
                          std::span<const double> density, double c0, FreeSurface& out);
 
+// A closed domain (free_surface.detection = "none"): every array sized for n particles, no flag,
+// no normal — so the PPE has no Dirichlet row and shifting acts in full everywhere.
+void no_free_surface(std::size_t n, FreeSurface& out);
+
 // Each surface particle's depth below the surface: half its cell (dx wide, V/dx high) along the
 // outward normal. Seeded columns end exactly on the water surface, so still water starts exactly
 // hydrostatic; and the value belongs to the particle alone — a Dirichlet value that fell as a

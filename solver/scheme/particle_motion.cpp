@@ -31,6 +31,12 @@ MotionResult move_particles(std::span<const std::int32_t> kind, std::span<const 
       if (v[i] - dh[i] * u[i] < 0) v[i] = dh[i] * u[i];  // keep only the bed-tangent velocity
       ++corrections;
     }
+    // A lid clamps like the bed: put back inside, keeping only the velocity along it.
+    if (c.lid && z > c.height - margin) {
+      z = c.height - margin;
+      if (v[i] - dh[i] * u[i] > 0) v[i] = dh[i] * u[i];
+      ++corrections;
+    }
     if (x < c.x_min + margin) {
       x = c.x_min + margin;
       if (u[i] < 0) u[i] = 0;

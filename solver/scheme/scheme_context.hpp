@@ -13,14 +13,17 @@
 
 namespace bfsph::solver {
 
-// Where a fixed particle sits: under the bed, beyond a side wall, or in a corner below both.
-enum class WallSide : std::int8_t { none = 0, bed = 1, left = 2, right = 3, corner = 4 };
+// Where a fixed particle sits: under the bed, beyond a side wall, in a corner beyond both, or
+// above the lid of a closed domain.
+enum class WallSide : std::int8_t { none = 0, bed = 1, left = 2, right = 3, corner = 4, lid = 5 };
 
 struct Constants {
   double rho = 1000, nu = 1e-6, g = 9.81, dx = 0;
   double x_min = 0, x_max = 0, height = 0;
   int wall_layers = 3;
   bool no_slip = false;
+  bool lid = false;         // closed domain: wall layers above ζ = height
+  double lid_velocity = 0;  // tangential velocity of the lid
 };
 
 // Per-particle bed data: h′, h″ at ξ and the physical height y = ζ + h(ξ).

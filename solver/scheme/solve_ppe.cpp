@@ -21,10 +21,12 @@ PpeSolver::PpeSolver(const PpeConfig& config)
 
 template <class Solver>
 PpeSolveStats PpeSolver::iterate(Solver& solver, const SparseMatrix& a, const Eigen::VectorXd& b,
-                                 Eigen::VectorXd& x) {
-  solver.compute(a);
-  if (solver.info() != Eigen::Success)
-    throw RunError("PPE: the preconditioner could not be built (zero pivot)");
+                                 Eigen::VectorXd& x, bool factorise) {
+  if (factorise) {
+    solver.compute(a);
+    if (solver.info() != Eigen::Success)
+      throw RunError("PPE: the preconditioner could not be built (zero pivot)");
+  }
   x = solver.solveWithGuess(b, x);
   PpeSolveStats stats{static_cast<int>(solver.iterations()), solver.error()};
   stats.converged = solver.info() == Eigen::Success || stats.residual <= tolerance_;
@@ -33,6 +35,17 @@ PpeSolveStats PpeSolver::iterate(Solver& solver, const SparseMatrix& a, const Ei
 
 PpeSolveStats PpeSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b,
                                Eigen::VectorXd& x) {
+  factorised_ = false;
+  return run(a, b, x, true);
+}
+
+PpeSolveStats PpeSolver::solve_again(const SparseMatrix& a, const Eigen::VectorXd& b,
+                                     Eigen::VectorXd& x) {
+  return run(a, b, x, !factorised_);
+}
+
+PpeSolveStats PpeSolver::run(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                             bool factorise) {
   PpeSolveStats stats;
   const double bnorm = b.norm();
   if (bnorm == 0) {
@@ -40,18 +53,21 @@ PpeSolveStats PpeSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b,
     return stats;
   }
   if (method_ == "umfpack") {
-    column_major_ = a;
-    umfpack_.compute(column_major_);
-    if (umfpack_.info() != Eigen::Success)
-      throw RunError("PPE: UMFPACK could not factorise the pressure matrix (singular?)");
+    if (factorise) {
+      column_major_ = a;
+      umfpack_.compute(column_major_);
+      if (umfpack_.info() != Eigen::Success)
+        throw RunError("PPE: UMFPACK could not factorise the pressure matrix (singular?)");
+    }
     x = umfpack_.solve(b);
     stats.iterations = 1;
     stats.residual = (a * x - b).norm() / bnorm;
   } else if (method_ == "bicgstab_ilut") {
-    stats = iterate(bicgstab_ilut_, a, b, x);
+    stats = iterate(bicgstab_ilut_, a, b, x, factorise);
   } else {
-    stats = iterate(bicgstab_diagonal_, a, b, x);
+    stats = iterate(bicgstab_diagonal_, a, b, x, factorise);
   }
+  factorised_ = true;
   if (!stats.converged || !std::isfinite(stats.residual) ||
       stats.residual > std::max(tolerance_, 1e-10) * 10) {
     std::ostringstream os;

@@ -22,12 +22,18 @@ class PpeSolver {
   explicit PpeSolver(const PpeConfig& config);
   // x holds the warm start on entry and the solution on exit. Throws RunError on failure.
   PpeSolveStats solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  // The same matrix `a` as the last solve(), another right-hand side: reuses its preconditioner or
+  // factorisation (built here if that solve had nothing to do).
+  PpeSolveStats solve_again(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x);
   const std::string& method() const { return method_; }
 
  private:
   template <class Solver>
   PpeSolveStats iterate(Solver& solver, const SparseMatrix& a, const Eigen::VectorXd& b,
-                        Eigen::VectorXd& x);
+                        Eigen::VectorXd& x, bool factorise);
+  PpeSolveStats run(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                    bool factorise);
+  bool factorised_ = false;  // the last solve() built a preconditioner/factorisation
 
   std::string method_;
   double tolerance_;

@@ -6,14 +6,16 @@
 namespace bfsph::solver {
 
 std::vector<WallSide> classify_walls(std::span<const double> xi, std::span<const double> zeta,
-                                     std::span<const std::int32_t> kind, double x_min,
-                                     double x_max) {
+                                     std::span<const std::int32_t> kind, double x_min, double x_max,
+                                     double lid_zeta) {
   std::vector<WallSide> side(xi.size(), WallSide::none);
   for (std::size_t i = 0; i < xi.size(); ++i) {
     if (kind[i] == 0) continue;
     const bool inside = xi[i] >= x_min && xi[i] <= x_max;
     if (zeta[i] < 0)
       side[i] = inside ? WallSide::bed : WallSide::corner;
+    else if (zeta[i] > lid_zeta)
+      side[i] = inside ? WallSide::lid : WallSide::corner;
     else
       side[i] = xi[i] < x_min ? WallSide::left : WallSide::right;
   }
@@ -44,7 +46,7 @@ void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std:
 
 void wall_velocity(const operators::NeighbourList& nl, const WallExtrapolation& weights,
                    std::span<const WallSide> side, std::span<const double> dh, bool no_slip,
-                   std::span<double> u, std::span<double> v) {
+                   std::span<double> u, std::span<double> v, double lid_velocity) {
   const auto n = nl.particle_count();
   const auto nb = nl.neighbours();
 #pragma omp parallel for schedule(static)
@@ -60,13 +62,22 @@ void wall_velocity(const operators::NeighbourList& nl, const WallExtrapolation& 
       us += weights.weight_ij[k] * u[j];
       vs += weights.weight_ij[k] * v[j];
     }
+    if (side[i] == WallSide::lid && no_slip) {
+      // The lid lies at ζ = height, parallel to the bed: it moves at U along the bed tangent
+      // t = (1, h′)/√(1+h′²). Corners beyond it stay at rest (below), as the lid's ends do in
+      // Ghia et al.'s cavity.
+      const double s = lid_velocity / std::sqrt(1 + dh[i] * dh[i]);
+      u[i] = 2 * s - us;
+      v[i] = 2 * s * dh[i] - vs;
+      continue;
+    }
     if (no_slip || side[i] == WallSide::corner) {
       u[i] = -us;
       v[i] = -vs;
       continue;
     }
     double nx = 1, ny = 0;
-    if (side[i] == WallSide::bed) {
+    if (side[i] == WallSide::bed || side[i] == WallSide::lid) {
       const double s = 1 / std::sqrt(1 + dh[i] * dh[i]);
       nx = -dh[i] * s;
       ny = s;

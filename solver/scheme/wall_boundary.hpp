@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -12,10 +13,12 @@
 
 namespace bfsph::solver {
 
-// Which wall a fixed particle belongs to (computed once: fixed particles never move).
+// Which wall a fixed particle belongs to (computed once: fixed particles never move). Above
+// `lid_zeta` (a closed domain) a particle belongs to the lid, or to an upper corner beyond a side
+// wall; the default (+inf) is an open top.
 std::vector<WallSide> classify_walls(std::span<const double> xi, std::span<const double> zeta,
-                                     std::span<const std::int32_t> kind, double x_min,
-                                     double x_max);
+                                     std::span<const std::int32_t> kind, double x_min, double x_max,
+                                     double lid_zeta = std::numeric_limits<double>::infinity());
 
 // Per pair (CSR-aligned): the Shepard weight w_wf = W_wf / Σ_f W_wf of each fluid neighbour f of
 // a fixed particle w (0 elsewhere); per fixed particle whether it has any fluid neighbour (if
@@ -31,9 +34,11 @@ void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std:
 // Shepard-weighted fluid velocity at each fixed particle, mirrored so the wall velocity is zero:
 // free slip reverses the normal component (physical bed normal, or ±x at side walls), no slip
 // reverses both. Used by the viscous term and, on u*, by the divergence in the PPE source.
+// A no-slip lid moving at U along its tangent t mirrors about U t instead: u_w = 2U t − ū, so
+// the velocity halfway between fluid and wall is the lid's; a free-slip lid acts like the bed.
 void wall_velocity(const operators::NeighbourList& nl, const WallExtrapolation& weights,
                    std::span<const WallSide> side, std::span<const double> dh, bool no_slip,
-                   std::span<double> u, std::span<double> v);
+                   std::span<double> u, std::span<double> v, double lid_velocity = 0);
 
 // The volume each particle contributes to the colour function (free-surface detection, normals,
 // number density, shifting): a side-wall particle above the water next to its wall stands for

@@ -6,6 +6,7 @@ bfsph_add_test(test_solver_scheme
   test_wall_boundary.cpp
   test_assemble_ppe.cpp
   test_free_surface.cpp
+  test_closed_domain_ppe.cpp
 )
 target_link_libraries(test_solver_scheme PRIVATE bfsph_solver)
 target_include_directories(test_solver_scheme PRIVATE

@@ -160,6 +160,54 @@ TEST(WallBoundary, WallVelocityOnASlopingBedReversesTheNormalComponent) {
   }
 }
 
+TEST(WallBoundary, ClassifyWallsWithALid) {
+  // Above the lid's ζ: the lid inside the side walls, an (upper) corner beyond them; side walls
+  // and the bed as without a lid.
+  const std::vector<double> xi{0.5, 0.5, -0.1, 1.1, 0.5, -0.1, 1.1, 0.0, 0.5};
+  const std::vector<double> zeta{0.2, 1.05, 0.95, 0.3, 1.2, 1.1, 1.05, 1.02, -0.1};
+  const std::vector<std::int32_t> kind{0, 1, 1, 1, 2, 2, 2, 1, 1};
+  const auto side = classify_walls(xi, zeta, kind, 0.0, 1.0, 1.0);
+  const std::vector<WallSide> expected{WallSide::none,   WallSide::lid, WallSide::left,
+                                       WallSide::right,  WallSide::lid, WallSide::corner,
+                                       WallSide::corner, WallSide::lid, WallSide::bed};
+  EXPECT_EQ(side, expected);
+  // The default is an open top: nothing is a lid.
+  for (const auto s : classify_walls(xi, zeta, kind, 0.0, 1.0)) EXPECT_NE(s, WallSide::lid);
+}
+
+TEST(WallBoundary, NoSlipLidMirrorsAboutItsVelocity) {
+  // A closed box: the lid's no-slip mirror is u = 2U − ū, v = −v̄ (so the mean of fluid and wall,
+  // at the lid, moves with it); every other wall still mirrors about rest.
+  const double dx = 0.05, lid = 0.7;
+  auto s = test::make_scheme_layout(dx, 10, 10, 10);
+  for (long a = -s.layers; a < 10 + s.layers; ++a)
+    for (int k = 0; k < s.layers; ++k) {
+      s.xi.push_back((static_cast<double>(a) + 0.5) * dx);
+      s.zeta.push_back(s.depth + (k + 0.5) * dx);
+      s.volume.push_back(dx * dx);
+      s.kind.push_back(a >= 0 && a < 10 && k == 0 ? 1 : 2);
+    }
+  operators::NeighbourList nl(Kernel::from_spacing(dx));
+  nl.build(s.xi, s.zeta);
+  const auto side = classify_walls(s.xi, s.zeta, s.kind, s.x_min, s.x_max, s.depth);
+  const std::vector<double> dh(s.size(), 0.0);
+  std::vector<double> u(s.size(), 0.0), v(s.size(), 0.0);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == 0) u[i] = 0.3, v[i] = -0.2;
+  WallExtrapolation weights;
+  wall_extrapolation(nl, s.kind, weights);
+  wall_velocity(nl, weights, side, dh, true, u, v, lid);
+  std::size_t lids = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] == 0 || !weights.has_fluid[i]) continue;
+    const bool is_lid = side[i] == WallSide::lid;
+    lids += is_lid;
+    EXPECT_NEAR(u[i], is_lid ? 2 * lid - 0.3 : -0.3, 1e-14) << i;
+    EXPECT_NEAR(v[i], 0.2, 1e-14) << i;
+  }
+  EXPECT_GE(lids, 10u);
+}
+
 TEST(WallBoundary, ColourVolumeZeroesSideWallParticlesAboveTheWater) {
   const std::size_t nx = 10, nz = 6, rows = 12;
   const auto s = test::make_scheme_layout(0.05, nx, nz, rows);

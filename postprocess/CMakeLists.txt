@@ -6,6 +6,7 @@ add_library(bfsph_postprocess STATIC
   density_check.cpp
   summary.cpp
   plots.cpp
+  cavity.cpp
   postprocess.cpp)
 target_include_directories(bfsph_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bfsph_postprocess PUBLIC bfsph_common bfsph_vtk bfsph_solver_io

@@ -37,6 +37,8 @@ std::string series_data(const Series& s, const std::string& header) {
   return out.str();
 }
 
+}  // namespace
+
 // The script's preamble: `outfile` may be set on the command line (we render to a temporary name).
 std::string script_head(const std::string& name, const std::string& what, int width, int height) {
   std::ostringstream gp;
@@ -64,6 +66,8 @@ void render(const fs::path& dir, const std::string& name) {
       throw RunError((dir / (name + ".gp")).string() + ": gnuplot failed: " + output);
   });
 }
+
+namespace {
 
 void plot_series(const fs::path& dir, const std::string& name, const std::string& what,
                  const std::string& axes, const Series& simulated,

@@ -21,6 +21,11 @@ struct LabelledSeries {
   Series series;
 };
 
+// Building blocks for plots defined elsewhere (cavity.cpp): the .gp preamble (pngcairo, `outfile`
+// overridable) and rendering dir/NAME.gp to dir/NAME.png atomically (RunError on failure).
+std::string script_head(const std::string& name, const std::string& what, int width, int height);
+void render(const std::filesystem::path& dir, const std::string& name);
+
 // Each writes NAME.dat (+ NAME_refK.dat), NAME.gp and renders NAME.png (under a temporary name,
 // then renamed); throws RunError with gnuplot's message when rendering fails.
 

@@ -12,6 +12,7 @@
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
+#include "cavity.hpp"
 #include "density_check.hpp"
 #include "gauges.hpp"
 #include "io/run_files.hpp"
@@ -62,6 +63,7 @@ struct History {
   std::size_t fluid_last = 0;
   std::optional<double> density_error_first, density_error_last;
   std::size_t vtu_written = 0, vtu_up_to_date = 0;
+  std::vector<double> kinetic_energy;  // per snapshot, closed domains only
 };
 
 Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
@@ -164,6 +166,7 @@ History process_snapshots(const Inputs& in, const fs::path& out) {
     const bool flagged = std::any_of(s.free_surface.begin(), s.free_surface.end(),
                                      [](std::int32_t f) { return f != 0; });
     if (!h.density_error_first && flagged) h.density_error_first = density_error(in, s);
+    if (in.config.geometry.lid) h.kinetic_energy.push_back(kinetic_energy(s, volumes(in, s)));
     if (k + 1 == in.snapshots.size()) {
       if (flagged) h.density_error_last = density_error(in, s);
       h.fluid_last = s.size();
@@ -235,7 +238,8 @@ std::vector<std::size_t> plot_snapshots(const std::vector<double>& times,
 
 // Returns whether any plot was made.
 bool make_plots(const Options& options, const Inputs& in, const History& h, const Series& front_Z,
-                std::ostream& log, std::ostream& warnings) {
+                const std::optional<CavityResult>& cavity, std::ostream& log,
+                std::ostream& warnings) {
   if (!gnuplot_available()) {
     warnings << "warning: gnuplot not found on PATH; no plots made\n";
     return false;
@@ -259,6 +263,7 @@ bool make_plots(const Options& options, const Inputs& in, const History& h, cons
     const auto& gauge = in.config.gauges[g];
     attempt([&] { plot_gauge(dir, gauge.name, gauge.x, h.gauge_depth[g], measured); });
   }
+  if (cavity) attempt([&] { plot_cavity(dir, *cavity); });
   if (!in.front_refs.empty()) {
     std::vector<LabelledSeries> measured;
     for (const auto& r : in.front_refs) measured.push_back({r.label, r.series});
@@ -329,6 +334,21 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
     }
   }
 
+  // 3b. A closed domain: the cavity's centreline scores (Ghia et al. 1982) from the last snapshot.
+  std::optional<CavityResult> cavity;
+  if (in.config.geometry.lid && !in.snapshots.empty()) {
+    const auto last = solver::read_snapshot(in.snapshots.back());
+    cavity =
+        analyse_cavity(in.config, in.case_data, last, volumes(in, last), h.times, h.kinetic_energy);
+    write_cavity_energy_csv(out / "cavity_energy.csv", h.times, h.kinetic_energy);
+    log << "  cavity: Re " << cavity->re << ", L/dx " << cavity->resolution << ", u RMSE "
+        << (cavity->u_rmse ? std::to_string(*cavity->u_rmse) : "-") << ", v RMSE "
+        << (cavity->v_rmse ? std::to_string(*cavity->v_rmse) : "-") << " (/U)\n";
+    if (!cavity->u_ref || !cavity->v_ref)
+      warnings << "warning: no Ghia column for Re = " << cavity->re << "; centrelines not scored\n";
+  }
+  summary.cavity = cavity;
+
   // 4. Summary.
   summary.case_name = in.config.info.name;
   summary.run = read_run_info(solver::run_file_path(out));
@@ -342,9 +362,10 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
   write_text_atomically(out / "summary.json", summary_json(summary));
 
   // 5. Plots.
-  const bool plotted = options.plots && make_plots(options, in, h, front_Z, log, warnings);
+  const bool plotted = options.plots && make_plots(options, in, h, front_Z, cavity, log, warnings);
   log << "  wrote " << out.string() << "/{particles.pvd, vtk/, gauges.csv, summary.json"
-      << (in.front_refs.empty() ? "" : ", front.csv") << (plotted ? ", plots/" : "") << "}\n";
+      << (in.front_refs.empty() ? "" : ", front.csv") << (cavity ? ", cavity_energy.csv" : "")
+      << (plotted ? ", plots/" : "") << "}\n";
 }
 
 }  // namespace bfsph::post

@@ -220,6 +220,28 @@ std::string summary_json(const SummaryData& d) {
     j.end_object();
   }
   j.end_array();
+
+  if (d.cavity) {
+    const auto& c = *d.cavity;
+    j.begin_object("cavity");
+    j.value("re", c.re);
+    j.value("u_rmse", c.u_rmse);
+    j.value("v_rmse", c.v_rmse);
+    j.value("resolution", c.resolution);
+    j.value("dx_m", c.dx);
+    j.value("time_s", c.time);
+    j.value("u_points", count(c.u_points));
+    j.value("v_points", count(c.v_points));
+    j.value("u_reference", c.u_ref ? c.u_ref->file + " [" + c.u_ref->column + "]" : "");
+    j.value("v_reference", c.v_ref ? c.v_ref->file + " [" + c.v_ref->column + "]" : "");
+    j.value("kinetic_energy_m4_per_s2", c.kinetic_energy);
+    j.value("kinetic_energy_change_last_tenth", c.kinetic_energy_change);
+    j.value("note", std::string("RMSE of u/U on x = L/2 and v/U on y = H/2 over the reference's "
+                                "interior points (end points are boundary values), sampled by a "
+                                "Shepard-normalised kernel sum of the fluid particles of the "
+                                "last snapshot; resolution = L/dx"));
+    j.end_object();
+  }
   j.end_object();
   return j.str();
 }

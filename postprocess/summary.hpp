@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cavity.hpp"
 #include "reference_data.hpp"
 
 namespace bfsph::post {
@@ -52,6 +53,7 @@ struct SummaryData {
   std::vector<GaugeResult> gauges;
   std::optional<double> column_width;  // L of the front references
   std::vector<FrontResult> fronts;
+  std::optional<CavityResult> cavity;  // closed domains (geometry.lid)
 };
 
 std::string summary_json(const SummaryData& data);

@@ -9,6 +9,7 @@ add_library(bfsph_solver STATIC
   assemble_ppe.cpp
   ilu0_preconditioner.cpp
   solve_ppe.cpp
+  closed_domain_ppe.cpp
   corrector.cpp
   particle_shifting.cpp
   particle_motion.cpp

@@ -7,6 +7,8 @@
 #   make cases [TEND=<s>]     every case in geometries/
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
+#   make bench [BENCH_ARGS=]  solver performance, 10^4..10^6 particles -> reports/performance.*
+#                             (BENCH_ARGS=--quick: three small sizes; --profile: add a perf profile)
 #   make format               clang-format every source file
 
 BUILD ?= build
@@ -14,7 +16,7 @@ JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
 CASES := $(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml)))
 
-.PHONY: deps configure build test demo case cases bench-operators bench-still-water format clean
+.PHONY: deps configure build test demo case cases bench bench-operators bench-still-water format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -53,6 +55,12 @@ bench-still-water: build
 
 bench-operators: build
 	OMP_NUM_THREADS=$(JOBS) $(BIN)/bfsph-bench-operators --json reports/operators.json | tee reports/operators.txt
+
+# Solver performance (issue #6): scaling 10^4..10^6 particles on 1 thread and all cores, time per
+# phase, memory, OpenMP efficiency, PPE solver comparison, targets (about 20 minutes, 2 cores).
+BENCH_ARGS ?=
+bench: build
+	BFSPH_BENCH_FROM_MAKE=1 /usr/bin/python3 scripts/bench.py --bin $(BIN) $(BENCH_ARGS)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -13,6 +13,7 @@ packages=(
   libtoml11-dev libcli11-dev
   gnuplot-nox
   python3-h5py python3-numpy
+  time
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -10,3 +10,6 @@ add_subdirectory(common)
 add_subdirectory(preprocess)
 add_subdirectory(solver)
 add_subdirectory(postprocess)
+
+# scripts/bench.py (`make bench`): its parsing and target logic, without running the solver.
+add_test(NAME bench_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bench.py)

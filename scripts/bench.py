@@ -1,0 +1,660 @@
+#!/usr/bin/python3
+"""Solver performance benchmark: `make bench` -> reports/performance.{md,json}.
+
+For each size (case, dx) of SIZES:
+  1. bfsph-preprocess the case at that dx (snapshots and timed checkpoints switched off, so no
+     output falls inside the measured window);
+  2. a warm-up run of W steps on all cores (its checkpoint is the common starting state);
+  3. two restarts from that checkpoint, N steps each, with 1 thread and with all cores, under
+     /usr/bin/time -v. A restarted process's timers (run.h5 /timing) and per-step log (/log)
+     cover only its own N steps, so the warm-up steps are excluded, and both thread counts
+     time the same physical steps (the restart is bit-identical).
+Then, at SOLVER_SIZES, the same N steps for every solver in SOLVERS and tolerance in TOLERANCES
+(all cores, restarted from the same warm-up checkpoint), and optionally (--profile) a perf profile.
+
+Every number in the report is computed here from the files the runs write; nothing is typed in.
+"""
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import json
+import math
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# (case in geometries/, dx [m], warm-up steps W, measured steps N). Fewer steps at larger sizes
+# keep the whole `make bench` near 20 minutes on a quiet 2-core machine.
+SIZES = [
+    ("bench_basin", 0.08, 2, 4),
+    ("cadam_bump", 0.04, 2, 4),
+    ("cadam_bump", 0.02, 2, 3),
+    ("bench_basin", 0.04, 2, 3),
+    ("cadam_bump", 0.01, 1, 2),
+    ("bench_basin", 0.02, 1, 2),
+    ("bench_basin", 0.01, 1, 1),
+]
+QUICK_SIZES = [("bench_basin", 0.08, 1, 2), ("cadam_bump", 0.04, 1, 2), ("cadam_bump", 0.02, 1, 1)]
+
+# PPE solver comparison: every ppe.solver choice of common/src/case_config.cpp (extend the list
+# when a solver is added, or pass --solvers), at these sizes (each must be in the size list).
+SOLVERS = ["bicgstab_ilut", "bicgstab_diagonal", "umfpack"]
+TOLERANCES = [1e-8, 1e-6]
+SOLVER_SIZES = [("cadam_bump", 0.04), ("cadam_bump", 0.02), ("cadam_bump", 0.01)]
+QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
+
+PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
+COMPUTE_PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
+
+# Settings applied to every benchmark case: no snapshot and no timed checkpoint inside a run.
+COMMON_SETS = ["time.output_interval=100000", "time.checkpoint_interval=1000000"]
+
+
+# ---- parsing (tested by tests/scripts/test_bench.py) ----------------------------------------
+
+def parse_max_rss_bytes(time_v_text: str) -> int:
+    """'Maximum resident set size (kbytes): N' of GNU time -v, in bytes."""
+    m = re.search(r"Maximum resident set size \(kbytes\):\s*(\d+)", time_v_text)
+    if not m:
+        raise ValueError("no 'Maximum resident set size' line in the /usr/bin/time -v output")
+    return int(m.group(1)) * 1024
+
+
+def parse_particle_counts(preprocess_output: str) -> dict:
+    """'particles: 8055 fluid, 1026 wall, 2070 dummy; ...' of bfsph-preprocess."""
+    m = re.search(r"particles:\s*(\d+) fluid,\s*(\d+) wall,\s*(\d+) dummy", preprocess_output)
+    if not m:
+        raise ValueError("no 'particles: N fluid, N wall, N dummy' line in the preprocessor output")
+    fluid, wall, dummy = (int(g) for g in m.groups())
+    return {"fluid": fluid, "wall": wall, "dummy": dummy, "total": fluid + wall + dummy}
+
+
+def phase_seconds(names_text: str, seconds) -> dict:
+    """run.h5 /timing/names (one name a line) and /timing/seconds as a dict."""
+    names = [n for n in names_text.splitlines() if n.strip()]
+    seconds = [float(s) for s in seconds]
+    if len(names) != len(seconds):
+        raise ValueError(f"{len(names)} timing names but {len(seconds)} times")
+    return dict(zip(names, seconds))
+
+
+def parse_perf_report(text: str, top: int = 15) -> list:
+    """Top rows of `perf report --stdio --no-children` ('  12.34%  cmd  dso  [.] symbol')."""
+    rows = []
+    for line in text.splitlines():
+        m = re.match(r"\s*([\d.]+)%\s+(?:\S+\s+)*?(\S+)\s+\[[.k]\]\s+(.*\S)", line)
+        if m:
+            rows.append({"percent": float(m.group(1)), "dso": m.group(2), "symbol": m.group(3)})
+        if len(rows) >= top:
+            break
+    return rows
+
+
+# ---- running ---------------------------------------------------------------------------------
+
+def log(msg: str) -> None:
+    print(f"bench [{time.strftime('%H:%M:%S')}]: {msg}", file=sys.stderr, flush=True)
+
+
+def run(cmd, cwd=ROOT, check=True, env=None) -> subprocess.CompletedProcess:
+    r = subprocess.run([str(c) for c in cmd], cwd=cwd, capture_output=True, text=True, env=env)
+    if check and r.returncode != 0:
+        raise RuntimeError(f"{' '.join(map(str, cmd))} exited {r.returncode}:\n{r.stdout}\n{r.stderr}")
+    return r
+
+
+def rel(path: Path) -> str:
+    try:
+        return str(path.resolve().relative_to(ROOT))
+    except ValueError:
+        return str(path)
+
+
+def fmt_dx(dx: float) -> str:
+    return f"{dx:g}"
+
+
+def preprocess(args, case: str, dx: float, out: Path, extra_sets=()) -> dict:
+    """Preprocesses into out/ (unless out/case.h5 is newer than the case and the binary)."""
+    stamp = out / "preprocess.txt"
+    case_dir = ROOT / "geometries" / case
+    sets = [f"particles.dx={fmt_dx(dx)}", *COMMON_SETS, *extra_sets]
+    newest_input = max([p.stat().st_mtime for p in case_dir.iterdir()] +
+                       [(args.bin / "bfsph-preprocess").stat().st_mtime])
+    key = json.dumps(sets)
+    if not (stamp.exists() and (out / "case.h5").exists() and stamp.stat().st_mtime > newest_input
+            and stamp.read_text().startswith(key + "\n")):
+        if out.exists():
+            shutil.rmtree(out)
+        cmd = [args.bin / "bfsph-preprocess", case_dir / "case.toml", "-o", out]
+        for s in sets:
+            cmd += ["--set", s]
+        r = run(cmd)
+        stamp.write_text(key + "\n" + r.stdout + r.stderr)
+    return parse_particle_counts(stamp.read_text())
+
+
+def read_run(run_dir: Path) -> dict:
+    import h5py
+    import numpy as np
+    with h5py.File(run_dir / "run.h5", "r") as f:
+        names = f["timing/names"][()]
+        names = names.decode() if isinstance(names, bytes) else str(names)
+        status = f.attrs["status"]
+        status = status.decode() if isinstance(status, bytes) else str(status)
+        ph = phase_seconds(names, f["timing/seconds"][()])
+        dt = np.asarray(f["log/dt"][()], dtype=float)
+        it = np.asarray(f["log/ppe_iterations"][()], dtype=float)
+        res = np.asarray(f["log/ppe_residual"][()], dtype=float)
+        return {
+            "status": status,
+            "wall_seconds": float(f.attrs["wall_seconds"]),
+            "steps_logged": int(dt.size),
+            "phases": ph,
+            "dt_mean": float(dt.mean()) if dt.size else float("nan"),
+            "ppe_iterations_mean": float(it.mean()) if it.size else float("nan"),
+            "ppe_iterations_max": int(it.max()) if it.size else 0,
+            "ppe_residual_max": float(res.max()) if res.size else float("nan"),
+            "end_time": float(f.attrs["end_time"]),
+        }
+
+
+def solve(args, case_dir: Path, run_dir: Path, threads: int, steps: int, restart_from: Path | None,
+          perf_data: Path | None = None) -> dict:
+    """One bfsph-solve run in run_dir (case.h5 linked from case_dir) under /usr/bin/time -v."""
+    if run_dir.exists():
+        shutil.rmtree(run_dir)
+    run_dir.mkdir(parents=True)
+    (run_dir / "case.h5").symlink_to((case_dir / "case.h5").resolve())
+    cmd = [args.bin / "bfsph-solve", run_dir, "--threads", threads, "--max-steps", steps, "--quiet"]
+    if restart_from is not None:
+        shutil.copy(restart_from / "checkpoint.h5", run_dir / "checkpoint.h5")
+        shutil.copy(restart_from / "run.h5", run_dir / "run.h5")
+        cmd.append("--restart")
+    if perf_data is not None:
+        cmd = ["perf", "record", "-o", perf_data, "--", *cmd]
+    time_file = run_dir / "time-v.txt"
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    t0 = time.monotonic()
+    r = run(["/usr/bin/time", "-v", "-o", time_file, *cmd], check=False, env=env)
+    elapsed = time.monotonic() - t0
+    (run_dir / "solve.stdout").write_text(r.stdout + r.stderr)
+    out = {"threads": threads, "steps": steps, "exit_code": r.returncode,
+           "process_seconds": elapsed}
+    if time_file.exists():
+        out["max_rss_bytes"] = parse_max_rss_bytes(time_file.read_text())
+    if r.returncode != 0:
+        lines = [l for l in (r.stderr or "").splitlines() if l.strip()]
+        out["error"] = lines[-1] if lines else f"exit {r.returncode}"
+        return out
+    out.update(read_run(run_dir))
+    if out["steps_logged"] != steps:
+        raise RuntimeError(f"{run_dir}: logged {out['steps_logged']} steps, expected {steps}")
+    return out
+
+
+def per_step(m: dict) -> dict:
+    """Per-step figures of one measured (restarted) run."""
+    n = m["steps"]
+    ph = m["phases"]
+    other = max(0.0, m["wall_seconds"] - sum(v for k, v in ph.items() if k != "other"))
+    phases = {k: ph.get(k, 0.0) / n for k in PHASES if k not in ("other",)}
+    phases["other"] = (other + ph.get("other", 0.0)) / n
+    compute = sum(phases[k] for k in COMPUTE_PHASES)
+    return {"phases_per_step": phases, "seconds_per_step": compute,
+            "checkpoint_seconds": ph.get("output", 0.0)}
+
+
+def size_result(args, case: str, dx: float, w: int, n: int, nthreads: int) -> dict:
+    base = args.out_dir / f"{case}-{fmt_dx(dx)}"
+    log(f"{case} dx = {fmt_dx(dx)}: preprocess")
+    t0 = time.monotonic()
+    counts = preprocess(args, case, dx, base / "case")
+    log(f"  {counts['fluid']} fluid / {counts['total']} particles; warm-up {w} steps")
+    warm = solve(args, base / "case", base / "warmup", nthreads, w, None)
+    if warm["exit_code"] != 0:
+        raise RuntimeError(f"warm-up run of {case} dx={dx} failed: {warm.get('error')}")
+    res = {"case": case, "dx": dx, "dir": str(base), "particles": counts, "warmup_steps": w,
+           "measured_steps": n, "runs": {}}
+    for t in sorted({1, nthreads}):
+        log(f"  {n} steps on {t} thread(s)")
+        m = solve(args, base / "case", base / f"threads{t}", t, n, base / "warmup")
+        if m["exit_code"] != 0:
+            raise RuntimeError(f"{case} dx={dx} on {t} threads failed: {m.get('error')}")
+        m.update(per_step(m))
+        res["runs"][str(t)] = m
+    # Output: the warm-up run wrote the t = 0 snapshot and one checkpoint; a restart one checkpoint.
+    ckpt = res["runs"][str(nthreads)]["checkpoint_seconds"]
+    res["checkpoint_seconds"] = ckpt
+    res["snapshot_seconds"] = max(0.0, warm["phases"].get("output", 0.0) - ckpt)
+    res["warmup"] = warm
+    res["bench_seconds"] = time.monotonic() - t0
+    derive(res, nthreads)
+    return res
+
+
+def case_settings(case: str) -> dict:
+    with open(ROOT / "geometries" / case / "case.toml", "rb") as f:
+        c = tomllib.load(f)
+    t = c.get("time", {})
+    return {"output_interval": float(t.get("output_interval", 0.1)),
+            "checkpoint_interval": float(t.get("checkpoint_interval", 60.0)),
+            "end": float(t.get("end", 1.0)), "cfl": float(t.get("cfl", 0.2)),
+            "g": float(c.get("physics", {}).get("g", 9.81))}
+
+
+def max_fluid_depth(case_h5: Path) -> float:
+    import h5py
+    import numpy as np
+    with h5py.File(case_h5, "r") as f:
+        kind = f["particles/kind"][()]
+        zeta = f["particles/zeta"][()]
+    return float(np.max(zeta[kind == 0]))
+
+
+def derive(res: dict, nthreads: int) -> None:
+    """Adds the derived figures (throughput, shares, efficiency, memory, projections)."""
+    n_all = res["particles"]["total"]
+    n_fluid = res["particles"]["fluid"]
+    settings = case_settings(res["case"])
+    for t, m in res["runs"].items():
+        s = m["seconds_per_step"]
+        m["particle_steps_per_second"] = n_all / s
+        m["fluid_particle_steps_per_second"] = n_fluid / s
+        m["seconds_per_particle_step"] = s / n_all
+        m["phase_share"] = {k: v / s for k, v in m["phases_per_step"].items() if k != "output"}
+        m["ppe_share"] = (m["phases_per_step"]["ppe_assembly"] + m["phases_per_step"]["ppe_solve"]) / s
+        m["bytes_per_particle"] = m["max_rss_bytes"] / n_all
+        m["bytes_per_fluid_particle"] = m["max_rss_bytes"] / n_fluid
+        # Output amortised over a real run: one snapshot per output interval of simulated time,
+        # one checkpoint per checkpoint interval of wall time.
+        m["output_seconds_per_step"] = (res["snapshot_seconds"] * m["dt_mean"] /
+                                        settings["output_interval"] +
+                                        res["checkpoint_seconds"] * s / settings["checkpoint_interval"])
+        m["seconds_per_simulated_second"] = (s + m["output_seconds_per_step"]) / m["dt_mean"]
+    one, par = res["runs"].get("1"), res["runs"].get(str(nthreads))
+    if one is not None and par is not None and nthreads > 1:
+        res["omp_efficiency"] = {}
+        for k in COMPUTE_PHASES + ["total"]:
+            t1 = one["seconds_per_step"] if k == "total" else one["phases_per_step"][k]
+            tp = par["seconds_per_step"] if k == "total" else par["phases_per_step"][k]
+            res["omp_efficiency"][k] = t1 / (nthreads * tp) if tp > 0 else None
+    # Projected wall time of the whole case (time.end) on all cores: steps per simulated second
+    # from the measured window's mean dt (early in a dam break: the acceleration limit, an
+    # optimistic step count) and from the CFL limit at the ideal dam-break front speed
+    # 2 sqrt(g H0), H0 the deepest water at t = 0 (the steps once the front runs).
+    depth = max_fluid_depth(Path(res["dir"]) / "case" / "case.h5")
+    par = par or one
+    res["case_end_time"] = settings["end"]
+    res["projection"] = {
+        "window_dt_mean": par["dt_mean"],
+        "window_steps_per_simulated_second": 1 / par["dt_mean"],
+        "window_wall_seconds": settings["end"] * par["seconds_per_simulated_second"],
+    }
+    if depth > 0:
+        u = 2 * math.sqrt(settings["g"] * depth)
+        dt_cfl = settings["cfl"] * res["dx"] / u
+        spp = par["seconds_per_step"] + par["output_seconds_per_step"] * dt_cfl / par["dt_mean"]
+        res["projection"].update({
+            "front_speed": u, "cfl_dt": dt_cfl, "cfl_steps_per_simulated_second": 1 / dt_cfl,
+            "cfl_wall_seconds": settings["end"] / dt_cfl * spp,
+        })
+
+
+def solver_result(args, size: dict, solver: str, tol: float, nthreads: int) -> dict:
+    case, dx, n = size["case"], size["dx"], size["measured_steps"]
+    base = args.out_dir / f"{case}-{fmt_dx(dx)}"
+    tag = f"{solver}-tol{tol:g}"
+    sets = [f'ppe.solver="{solver}"', f"ppe.tolerance={tol:g}"]
+    log(f"  solver {solver}, tolerance {tol:g}: {n} steps on {nthreads} thread(s)")
+    preprocess(args, case, dx, base / f"case-{tag}", sets)
+    m = solve(args, base / f"case-{tag}", base / f"solver-{tag}", nthreads, n, base / "warmup")
+    row = {"case": case, "dx": dx, "fluid": size["particles"]["fluid"],
+           "total": size["particles"]["total"], "solver": solver, "tolerance": tol,
+           "threads": nthreads, "steps": n, "exit_code": m["exit_code"]}
+    if m["exit_code"] != 0:
+        row["error"] = m.get("error", "")
+        return row
+    ps = per_step(m)
+    row.update({"ppe_solve_seconds_per_step": ps["phases_per_step"]["ppe_solve"],
+                "seconds_per_step": ps["seconds_per_step"],
+                "ppe_iterations_mean": m["ppe_iterations_mean"],
+                "ppe_iterations_max": m["ppe_iterations_max"],
+                "ppe_residual_max": m["ppe_residual_max"], "max_rss_bytes": m["max_rss_bytes"]})
+    return row
+
+
+def profile(args, size: dict, nthreads: int) -> dict:
+    case, dx, n = size["case"], size["dx"], size["measured_steps"]
+    base = args.out_dir / f"{case}-{fmt_dx(dx)}"
+    data = base / "perf.data"
+    log(f"perf record: {case} dx = {fmt_dx(dx)}, {n} steps on 1 thread")
+    m = solve(args, base / "case", base / "perf", 1, n, base / "warmup", perf_data=data)
+    if m["exit_code"] != 0:
+        return {"error": m.get("error", "perf record failed")}
+    r = run(["perf", "report", "--stdio", "--no-children", "-i", data, "--percent-limit", "0.3"],
+            check=False)
+    (base / "perf-report.txt").write_text(r.stdout)
+    rows = parse_perf_report(r.stdout, args.profile_top)
+    return {"case": case, "dx": dx, "fluid": size["particles"]["fluid"], "steps": n,
+            "threads": 1, "command": "perf record bfsph-solve --restart (the measured steps); "
+            "perf report --no-children", "top": rows,
+            "report_file": rel(base / "perf-report.txt")}
+
+
+# ---- machine ---------------------------------------------------------------------------------
+
+def machine_info() -> dict:
+    info = {"hostname": platform.node(), "kernel": platform.release(), "cores": os.cpu_count()}
+    try:
+        lscpu = run(["lscpu"]).stdout
+        m = re.search(r"Model name:\s*(.*)", lscpu)
+        info["cpu_model"] = m.group(1).strip() if m else "?"
+    except Exception:  # noqa: BLE001
+        info["cpu_model"] = "?"
+    try:
+        mem = Path("/proc/meminfo").read_text()
+        info["memory_bytes"] = int(re.search(r"MemTotal:\s*(\d+) kB", mem).group(1)) * 1024
+    except Exception:  # noqa: BLE001
+        pass
+    info["load_average_start"] = list(os.getloadavg())
+    return info
+
+
+def git_info() -> dict:
+    try:
+        commit = run(["git", "rev-parse", "HEAD"]).stdout.strip()
+        dirty = bool(run(["git", "status", "--porcelain", "--untracked-files=no"]).stdout.strip())
+        branch = run(["git", "rev-parse", "--abbrev-ref", "HEAD"]).stdout.strip()
+        return {"commit": commit, "dirty": dirty, "branch": branch}
+    except Exception:  # noqa: BLE001
+        return {"commit": "?", "dirty": None, "branch": "?"}
+
+
+# ---- targets and report ------------------------------------------------------------------------
+
+def nearest(sizes: list, n: float) -> dict:
+    return min(sizes, key=lambda s: abs(math.log(s["particles"]["fluid"] / n)))
+
+
+def targets(report: dict) -> list:
+    sizes = report["sizes"]
+    p = str(report["threads_all"])
+    rows = []
+    # 1. Per-particle cost 1e4 -> 1e6, one thread (the least noisy), same case where possible.
+    small, large = nearest(sizes, 1e4), nearest(sizes, 1e6)
+    same = [s for s in sizes if s["case"] == large["case"]]
+    if len(same) >= 2:
+        small = nearest(same, 1e4)
+    if small is not large:
+        c0 = small["runs"]["1"]["seconds_per_particle_step"]
+        c1 = large["runs"]["1"]["seconds_per_particle_step"]
+        change = c1 / c0 - 1
+        rows.append({"target": "per-particle cost change 10^4 -> 10^6 < 30 %",
+                     "measured": f"{100 * change:+.0f} % ({small['case']} {small['particles']['fluid']} "
+                                 f"-> {large['case']} {large['particles']['fluid']} fluid; "
+                                 f"{c0 * 1e6:.3g} -> {c1 * 1e6:.3g} us/particle-step, 1 thread)",
+                     "value": change, "met": abs(change) < 0.30})
+    # 2. PPE share at 1e5.
+    s5 = nearest(sizes, 1e5)
+    share = s5["runs"][p]["ppe_share"]
+    rows.append({"target": "PPE share (assembly + solve) <= 50 % at 10^5",
+                 "measured": f"{100 * share:.0f} % ({s5['case']} dx = {fmt_dx(s5['dx'])}, "
+                             f"{s5['particles']['fluid']} fluid, {p} threads)",
+                 "value": share, "met": share <= 0.50})
+    # 3. OpenMP efficiency, operators and assembly, every size with >= 5e4 fluid particles.
+    big = [s for s in sizes if s["particles"]["fluid"] >= 5e4 and "omp_efficiency" in s]
+    for phase in ("operators", "ppe_assembly"):
+        if not big:
+            break
+        worst = min(big, key=lambda s: s["omp_efficiency"][phase])
+        e = worst["omp_efficiency"][phase]
+        rows.append({"target": f"OpenMP efficiency of {phase} >= 80 %",
+                     "measured": f"{100 * e:.0f} % (lowest over sizes >= 5e4 fluid: {worst['case']} "
+                                 f"dx = {fmt_dx(worst['dx'])}; T1 / ({p} T{p}))",
+                     "value": e, "met": e >= 0.80})
+    # 4. Memory at 1e6.
+    mem = max(large["runs"][t]["max_rss_bytes"] for t in large["runs"])
+    per = mem / large["particles"]["total"]
+    per_fluid = mem / large["particles"]["fluid"]
+    # Marginal cost between the two largest sizes of that case (without the fixed process RSS).
+    marginal = ""
+    if len(same) >= 2:
+        a, b = sorted(same, key=lambda s: s["particles"]["total"])[-2:]
+        ma = max(a["runs"][t]["max_rss_bytes"] for t in a["runs"])
+        dn = b["particles"]["total"] - a["particles"]["total"]
+        if dn > 0:
+            marginal = f"; marginal {(mem - ma) / dn:.0f} B per particle from dx = {fmt_dx(a['dx'])}"
+    rows.append({"target": "peak memory < 1 KiB/particle at 10^6",
+                 "measured": f"{per:.0f} B per particle ({per_fluid:.0f} B per fluid particle; "
+                             f"peak RSS {mem / 2**30:.2f} GiB, {large['case']} "
+                             f"{large['particles']['fluid']} fluid{marginal})",
+                 "value": per_fluid, "met": per_fluid < 1024})
+    # 5. Projected 40 s CADAM run at dx = 0.02.
+    cad = [s for s in sizes if s["case"] == "cadam_bump" and abs(s["dx"] - 0.02) < 1e-12]
+    if cad:
+        pr = cad[0]["projection"]
+        worst = max(pr["window_wall_seconds"], pr.get("cfl_wall_seconds", 0))
+        rows.append({"target": f"projected wall time of the {cad[0]['case_end_time']:g} s CADAM run "
+                               "at dx = 0.02 < 10 min",
+                     "measured": f"{pr.get('cfl_wall_seconds', float('nan')) / 60:.0f} min with the "
+                                 f"CFL step at the front speed {pr.get('front_speed', float('nan')):.2f} m/s "
+                                 f"(dt {pr.get('cfl_dt', float('nan')):.2e} s); "
+                                 f"{pr['window_wall_seconds'] / 60:.0f} min with the measured "
+                                 f"window's dt {pr['window_dt_mean']:.2e} s; {p} threads",
+                     "value": worst, "met": worst < 600})
+    return rows
+
+
+def g3(x) -> str:
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "–"
+    return f"{x:.3g}"
+
+
+def markdown(report: dict) -> str:
+    mi, gi, p = report["machine"], report["git"], str(report["threads_all"])
+    L = []
+    L.append("# bfsph solver performance\n")
+    L.append(f"Written by `{report['command']}` ({report['started_utc']} – {report['finished_utc']} "
+             f"UTC, {report['bench_seconds'] / 60:.1f} min); every number below comes from that run "
+             "(`reports/performance.json` holds all of them).\n")
+    L.append(f"- **machine**: {mi.get('cpu_model')}, {mi['cores']} cores, "
+             f"{mi.get('memory_bytes', 0) / 2**30:.1f} GiB RAM, Linux {mi['kernel']}; load average "
+             f"{mi['load_average_start'][0]:.2f} at the start, {mi['load_average_end'][0]:.2f} at the end"
+             + (" (**busy machine: timings are noisy**)" if max(mi['load_average_start'][0],
+                                                                mi['load_average_end'][0]) > 0.5 * mi['cores'] + 0.5
+                else ""))
+    L.append(f"- **code**: git {gi['commit'][:12]} on `{gi['branch']}`"
+             + (" with uncommitted changes" if gi.get("dirty") else ""))
+    L.append(f"- **threads**: 1 and {p} (`bfsph-solve --threads`, OMP_NUM_THREADS set to match)")
+    L.append("- **method**: per size, `bfsph-preprocess` with "
+             + ", ".join(f"`{s}`" for s in COMMON_SETS)
+             + " (no output inside a run); a warm-up run of W steps; then two `bfsph-solve --restart "
+             "--max-steps N` runs from its checkpoint (1 thread, all cores) under `/usr/bin/time -v`. "
+             "A restarted process times only its own N steps (`run.h5` /timing, /log), so warm-up is "
+             "excluded and both thread counts time the same steps. Seconds per step = (wall − output) / N; "
+             "`other` = wall time outside the named phases (Δt choice, guards, logging). Particle counts "
+             "include wall and dummy particles unless labelled fluid.\n")
+
+    L.append("## Scaling\n")
+    L.append("| case | dx [m] | fluid | all particles | W+N steps | threads | s/step | particle-steps/s "
+             "| µs/particle-step | PPE it/step | mean dt [s] | s per simulated s | peak RSS [MiB] "
+             "| B/particle | B/fluid particle |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for s in report["sizes"]:
+        for t, m in s["runs"].items():
+            L.append(f"| {s['case']} | {fmt_dx(s['dx'])} | {s['particles']['fluid']} | "
+                     f"{s['particles']['total']} | {s['warmup_steps']}+{s['measured_steps']} | {t} | "
+                     f"{g3(m['seconds_per_step'])} | {g3(m['particle_steps_per_second'])} | "
+                     f"{g3(m['seconds_per_particle_step'] * 1e6)} | {m['ppe_iterations_mean']:.1f} | "
+                     f"{g3(m['dt_mean'])} | {g3(m['seconds_per_simulated_second'])} | "
+                     f"{m['max_rss_bytes'] / 2**20:.0f} | {m['bytes_per_particle']:.0f} | "
+                     f"{m['bytes_per_fluid_particle']:.0f} |")
+    L.append("\n`s per simulated s` = (s/step + amortised output) / mean Δt of the measured steps; "
+             "early in a dam break Δt is set by the acceleration limit, larger than once the front "
+             "runs (see the projection in the targets).\n")
+
+    L.append("## Time per phase (seconds per step, share of the step)\n")
+    hdr = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
+    L.append("| case | dx | fluid | threads | " + " | ".join(hdr) + " | output (amortised) |")
+    L.append("|---|---|---|---|" + "---|" * len(hdr) + "---|")
+    for s in report["sizes"]:
+        for t, m in s["runs"].items():
+            cells = [f"{g3(m['phases_per_step'][k])} ({100 * m['phase_share'][k]:.0f} %)" for k in hdr]
+            L.append(f"| {s['case']} | {fmt_dx(s['dx'])} | {s['particles']['fluid']} | {t} | "
+                     + " | ".join(cells) + f" | {g3(m['output_seconds_per_step'])} |")
+    L.append("\nOutput is not part of the measured steps: one snapshot (measured "
+             "in the warm-up run) per `time.output_interval` of simulated time plus one checkpoint "
+             "per `time.checkpoint_interval` of wall time, at the case's own settings, per step.\n")
+    L.append("| case | dx | snapshot write [s] | checkpoint write [s] |")
+    L.append("|---|---|---|---|")
+    for s in report["sizes"]:
+        L.append(f"| {s['case']} | {fmt_dx(s['dx'])} | {g3(s['snapshot_seconds'])} | "
+                 f"{g3(s['checkpoint_seconds'])} |")
+
+    L.append(f"\n## OpenMP efficiency T1 / ({p} T{p})\n")
+    L.append("| case | dx | fluid | " + " | ".join(COMPUTE_PHASES) + " | whole step |")
+    L.append("|---|---|---|" + "---|" * len(COMPUTE_PHASES) + "---|")
+    for s in report["sizes"]:
+        if "omp_efficiency" not in s:
+            continue
+        e = s["omp_efficiency"]
+        L.append(f"| {s['case']} | {fmt_dx(s['dx'])} | {s['particles']['fluid']} | "
+                 + " | ".join(f"{100 * e[k]:.0f} %" if e[k] is not None else "–" for k in COMPUTE_PHASES)
+                 + f" | {100 * e['total']:.0f} % |")
+
+    L.append("\n## Targets (issue #6)\n")
+    L.append("| target | measured | |")
+    L.append("|---|---|---|")
+    for r in report["targets"]:
+        L.append(f"| {r['target']} | {r['measured']} | {'met' if r['met'] else '**not met**'} |")
+    L.append("\nThe CADAM projection takes the larger of two step counts: the mean Δt of the measured "
+             "(early, acceleration-limited) steps, and the CFL limit `time.cfl · dx / (2 √(g H0))` at the "
+             "ideal dam-break front speed, H0 the deepest water at t = 0; seconds per step are the "
+             f"measured ones on {p} threads, output amortised as above.\n")
+
+    L.append("## PPE solvers\n")
+    L.append("Same N steps restarted from the same warm-up checkpoint, "
+             f"{p} threads, `--set ppe.solver=... --set ppe.tolerance=...`. Solvers: "
+             + ", ".join(f"`{s}`" for s in report["solvers"]) + ".\n")
+    L.append("| case | dx | fluid | solver | tolerance | ppe_solve s/step | PPE it/step (max) "
+             "| max residual | s/step | peak RSS [MiB] |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
+    for r in report["solver_comparison"]:
+        if r["exit_code"] != 0:
+            L.append(f"| {r['case']} | {fmt_dx(r['dx'])} | {r['fluid']} | `{r['solver']}` | "
+                     f"{r['tolerance']:g} | failed: {r.get('error', '')[:160].replace('|', '/')} | | | | |")
+            continue
+        L.append(f"| {r['case']} | {fmt_dx(r['dx'])} | {r['fluid']} | `{r['solver']}` | "
+                 f"{r['tolerance']:g} | {g3(r['ppe_solve_seconds_per_step'])} | "
+                 f"{r['ppe_iterations_mean']:.1f} ({r['ppe_iterations_max']}) | "
+                 f"{r['ppe_residual_max']:.1e} | {g3(r['seconds_per_step'])} | "
+                 f"{r['max_rss_bytes'] / 2**20:.0f} |")
+    if report.get("profile"):
+        pr = report["profile"]
+        L.append("\n## Profile\n")
+        if "error" in pr:
+            L.append(f"perf failed: {pr['error']}")
+        else:
+            L.append(f"`{pr['command']}`: {pr['case']} dx = {fmt_dx(pr['dx'])} ({pr['fluid']} fluid), "
+                     f"{pr['steps']} step(s), 1 thread; share of samples, self time (full report: "
+                     f"`{pr['report_file']}`, not committed).\n")
+            L.append("| self % | library | symbol |")
+            L.append("|---|---|---|")
+            for row in pr["top"]:
+                sym = row["symbol"].replace("|", "\\|")
+                if len(sym) > 140:
+                    sym = sym[:137] + "..."
+                L.append(f"| {row['percent']:.1f} | {row['dso']} | `{sym}` |")
+    return "\n".join(L) + "\n"
+
+
+def parse_sizes(text: str) -> list:
+    out = []
+    for item in text.split(","):
+        parts = item.strip().split(":")
+        if len(parts) != 4:
+            raise argparse.ArgumentTypeError(f"size '{item}' is not case:dx:W:N")
+        out.append((parts[0], float(parts[1]), int(parts[2]), int(parts[3])))
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", type=Path, default=ROOT / "build" / "bin")
+    ap.add_argument("--out-dir", type=Path, default=ROOT / "runs" / "bench")
+    ap.add_argument("--report", type=Path, default=ROOT / "reports" / "performance",
+                    help="writes REPORT.md and REPORT.json")
+    ap.add_argument("--sizes", type=parse_sizes, help="case:dx:W:N,... (default: SIZES)")
+    ap.add_argument("--quick", action="store_true", help="three small sizes, one solver size")
+    ap.add_argument("--solvers", help="comma-separated ppe.solver names (default: SOLVERS)")
+    ap.add_argument("--solver-sizes", help="case:dx,... (default: SOLVER_SIZES)")
+    ap.add_argument("--tolerances", help="comma-separated ppe.tolerance values (default: 1e-8,1e-6)")
+    ap.add_argument("--threads", type=int, default=os.cpu_count(), help="the 'all cores' count")
+    ap.add_argument("--profile", nargs="?", const="auto", default=None,
+                    help="perf profile at case:dx (default: the size nearest 1e5 fluid particles)")
+    ap.add_argument("--profile-top", type=int, default=15)
+    args = ap.parse_args(argv)
+    args.bin = args.bin.resolve()
+    args.out_dir = args.out_dir.resolve()
+    sizes = args.sizes or (QUICK_SIZES if args.quick else SIZES)
+    solvers = args.solvers.split(",") if args.solvers else SOLVERS
+    tolerances = [float(t) for t in args.tolerances.split(",")] if args.tolerances else TOLERANCES
+    if args.solver_sizes is not None:
+        solver_sizes = [(c, float(d)) for c, d in (x.split(":") for x in args.solver_sizes.split(",") if x)]
+    else:
+        solver_sizes = QUICK_SOLVER_SIZES if args.quick else SOLVER_SIZES
+    if not Path("/usr/bin/time").exists():
+        print("bench: /usr/bin/time is missing (Debian package `time`; run scripts/install-deps.sh)",
+              file=sys.stderr)
+        return 1
+    started = time.monotonic()
+    report = {"command": "make bench" if os.environ.get("BFSPH_BENCH_FROM_MAKE") else
+              "scripts/bench.py " + " ".join(argv if argv is not None else sys.argv[1:]),
+              "started_utc": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M"),
+              "machine": machine_info(), "git": git_info(), "threads_all": args.threads,
+              "solvers": solvers, "tolerances": tolerances, "sizes": [], "solver_comparison": []}
+    args.out_dir.mkdir(parents=True, exist_ok=True)
+    for case, dx, w, n in sizes:
+        report["sizes"].append(size_result(args, case, dx, w, n, args.threads))
+    by_key = {(s["case"], round(s["dx"], 12)): s for s in report["sizes"]}
+    for case, dx in solver_sizes:
+        s = by_key.get((case, round(dx, 12)))
+        if s is None:
+            log(f"solver comparison: {case} dx = {dx:g} is not among the sizes; skipped")
+            continue
+        log(f"solver comparison at {case} dx = {fmt_dx(dx)}")
+        for solver in solvers:
+            for tol in tolerances:
+                report["solver_comparison"].append(solver_result(args, s, solver, tol, args.threads))
+    if args.profile:
+        if args.profile == "auto":
+            target = nearest(report["sizes"], 1e5)
+        else:
+            c, d = args.profile.split(":")
+            target = by_key[(c, round(float(d), 12))]
+        report["profile"] = profile(args, target, args.threads)
+    report["targets"] = targets(report)
+    report["machine"]["load_average_end"] = list(os.getloadavg())
+    report["finished_utc"] = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M")
+    report["bench_seconds"] = time.monotonic() - started
+    args.report.parent.mkdir(parents=True, exist_ok=True)
+    args.report.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")
+    args.report.with_suffix(".md").write_text(markdown(report))
+    print(markdown(report))
+    log(f"wrote {args.report.with_suffix('.md')} and .json in {report['bench_seconds'] / 60:.1f} min")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

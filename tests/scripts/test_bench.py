@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Parsing and report logic of scripts/bench.py (no solver runs, no timing assertions)."""
+import sys
+import unittest
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+import bench  # noqa: E402
+
+TIME_V = """\tCommand being timed: "build/bin/bfsph-solve runs/x --threads 2"
+\tUser time (seconds): 10.51
+\tMaximum resident set size (kbytes): 285824
+\tExit status: 0
+"""
+
+PREPROCESS = """bfsph-preprocess: geometries/cadam_bump/case.toml
+  water: area 12.68 m2 (area/dx^2 = 7927)
+  particles: 8055 fluid, 1026 wall, 2070 dummy; dx = 0.04 m, support 0.12 m, 3 wall layers
+"""
+
+PERF = """# Samples: 12K of event 'cpu-clock:ppp'
+#
+    41.20%  bfsph-solve  libbfsph_solver.so  [.] Eigen::IncompleteLUT<double, int>::factorize
+     7.05%  bfsph-solve  [kernel.kallsyms]   [k] clear_page_erms
+     0.40%  bfsph-solve  libc.so.6           [.] __memmove_avx_unaligned_erms
+"""
+
+
+def fake_size(case, dx, fluid, total, s1, s2, rss, ppe_share=0.7):
+    runs = {}
+    for t, s in (("1", s1), ("2", s2)):
+        runs[t] = {"seconds_per_step": s, "seconds_per_particle_step": s / total,
+                   "ppe_share": ppe_share, "max_rss_bytes": rss}
+    return {"case": case, "dx": dx, "particles": {"fluid": fluid, "total": total},
+            "runs": runs, "case_end_time": 40.0,
+            "omp_efficiency": {"operators": s1 / (2 * s2), "ppe_assembly": 0.9},
+            "projection": {"window_wall_seconds": 100.0, "window_dt_mean": 0.01,
+                           "cfl_wall_seconds": 1200.0, "front_speed": 5.4, "cfl_dt": 7e-4}}
+
+
+class Parsing(unittest.TestCase):
+    def test_max_rss(self):
+        self.assertEqual(bench.parse_max_rss_bytes(TIME_V), 285824 * 1024)
+        with self.assertRaises(ValueError):
+            bench.parse_max_rss_bytes("no such line")
+
+    def test_particle_counts(self):
+        self.assertEqual(bench.parse_particle_counts(PREPROCESS),
+                         {"fluid": 8055, "wall": 1026, "dummy": 2070, "total": 11151})
+        with self.assertRaises(ValueError):
+            bench.parse_particle_counts("particles: many")
+
+    def test_phase_seconds(self):
+        self.assertEqual(bench.phase_seconds("neighbours\nppe_solve\n", [1, 2.5]),
+                         {"neighbours": 1.0, "ppe_solve": 2.5})
+        with self.assertRaises(ValueError):
+            bench.phase_seconds("neighbours", [1, 2])
+
+    def test_perf_report(self):
+        rows = bench.parse_perf_report(PERF)
+        self.assertEqual(len(rows), 3)
+        self.assertEqual(rows[0]["percent"], 41.2)
+        self.assertEqual(rows[0]["dso"], "libbfsph_solver.so")
+        self.assertIn("IncompleteLUT", rows[0]["symbol"])
+        self.assertEqual(rows[1]["symbol"], "clear_page_erms")
+
+    def test_sizes_argument(self):
+        self.assertEqual(bench.parse_sizes("cadam_bump:0.04:2:4,bench_basin:0.01:1:1"),
+                         [("cadam_bump", 0.04, 2, 4), ("bench_basin", 0.01, 1, 1)])
+
+
+class Targets(unittest.TestCase):
+    def test_rows_follow_the_numbers(self):
+        sizes = [fake_size("bench_basin", 0.08, 15744, 19782, 1.0, 0.6, 100 * 2**20),
+                 fake_size("cadam_bump", 0.02, 32244, 38412, 2.0, 1.2, 300 * 2**20, 0.4),
+                 fake_size("cadam_bump", 0.01, 128976, 140000, 8.0, 5.0, 900 * 2**20, 0.45),
+                 fake_size("bench_basin", 0.01, 987500, 1019678, 80.0, 40.0, 6 * 2**30)]
+        rows = bench.targets({"sizes": sizes, "threads_all": 2})
+        cost = next(r for r in rows if r["target"].startswith("per-particle"))
+        # same case at both ends: bench_basin 0.08 -> 0.01
+        self.assertAlmostEqual(cost["value"], (80 / 1019678) / (1 / 19782) - 1)
+        self.assertFalse(cost["met"])
+        ppe = next(r for r in rows if r["target"].startswith("PPE"))
+        self.assertEqual(ppe["value"], 0.45)  # cadam 0.01 is nearest 1e5
+        self.assertTrue(ppe["met"])
+        mem = next(r for r in rows if r["target"].startswith("peak memory"))
+        self.assertAlmostEqual(mem["value"], 6 * 2**30 / 987500)
+        self.assertFalse(mem["met"])
+        proj = next(r for r in rows if r["target"].startswith("projected"))
+        self.assertEqual(proj["value"], 1200.0)
+        self.assertFalse(proj["met"])
+        omp = [r for r in rows if r["target"].startswith("OpenMP")]
+        self.assertEqual(len(omp), 2)
+        self.assertAlmostEqual(omp[0]["value"], min(8 / 10, 80 / 80))  # operators, sizes >= 5e4
+        self.assertTrue(omp[0]["met"])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -604,6 +604,9 @@ def main(argv=None) -> int:
     ap.add_argument("--profile", nargs="?", const="auto", default=None,
                     help="perf profile at case:dx (default: the size nearest 1e5 fluid particles)")
     ap.add_argument("--profile-top", type=int, default=15)
+    ap.add_argument("--reuse", action="store_true",
+                    help="take a size's measurements from OUT_DIR/<case>-<dx>/result.json when it "
+                         "exists (same W, N, threads) instead of rerunning it")
     args = ap.parse_args(argv)
     args.bin = args.bin.resolve()
     args.out_dir = args.out_dir.resolve()
@@ -626,7 +629,17 @@ def main(argv=None) -> int:
               "solvers": solvers, "tolerances": tolerances, "sizes": [], "solver_comparison": []}
     args.out_dir.mkdir(parents=True, exist_ok=True)
     for case, dx, w, n in sizes:
-        report["sizes"].append(size_result(args, case, dx, w, n, args.threads))
+        saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / "result.json"
+        if args.reuse and saved.exists():
+            r = json.loads(saved.read_text())
+            if (r["warmup_steps"], r["measured_steps"], r["threads_all"]) == (w, n, args.threads):
+                log(f"{case} dx = {fmt_dx(dx)}: reusing {rel(saved)}")
+                report["sizes"].append(r)
+                continue
+        r = size_result(args, case, dx, w, n, args.threads)
+        r["threads_all"] = args.threads
+        saved.write_text(json.dumps(r, indent=1) + "\n")
+        report["sizes"].append(r)
     by_key = {(s["case"], round(s["dx"], 12)): s for s in report["sizes"]}
     for case, dx in solver_sizes:
         s = by_key.get((case, round(dx, 12)))

@@ -93,7 +93,25 @@ def parse_perf_report(text: str, top: int = 15) -> list:
     for line in text.splitlines():
         m = re.match(r"\s*([\d.]+)%\s+(?:\S+\s+)*?(\S+)\s+\[[.k]\]\s+(.*\S)", line)
         if m:
-            rows.append({"percent": float(m.group(1)), "dso": m.group(2), "symbol": m.group(3)})
+            rows.append({"percent": float(m.group(1)), "dso": m.group(2),
+                         "symbol": re.sub(r"\s+-\s+-$", "", m.group(3))})
+        if len(rows) >= top:
+            break
+    return rows
+
+
+def parse_perf_children(text: str, top: int = 20, keep=("bfsph::", "Eigen::")) -> list:
+    """Rows of `perf report --stdio --children --sort symbol` ('  31.87%  24.87%  [.] symbol')
+    whose symbol contains one of `keep` (the solver's own functions and Eigen's), or the page
+    fault entry, by inclusive share."""
+    rows = []
+    for line in text.splitlines():
+        m = re.match(r"\s*([\d.]+)%\s+([\d.]+)%\s+\[[.k]\]\s+(.*?)(?:\s+-\s+-)?\s*$", line)
+        if not m:
+            continue
+        sym = m.group(3)
+        if any(k in sym for k in keep) or sym == "asm_exc_page_fault":
+            rows.append({"children": float(m.group(1)), "self": float(m.group(2)), "symbol": sym})
         if len(rows) >= top:
             break
     return rows
@@ -110,6 +128,10 @@ def run(cmd, cwd=ROOT, check=True, env=None) -> subprocess.CompletedProcess:
     if check and r.returncode != 0:
         raise RuntimeError(f"{' '.join(map(str, cmd))} exited {r.returncode}:\n{r.stdout}\n{r.stderr}")
     return r
+
+
+def utc_now() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M")
 
 
 def rel(path: Path) -> str:
@@ -181,7 +203,7 @@ def solve(args, case_dir: Path, run_dir: Path, threads: int, steps: int, restart
         shutil.copy(restart_from / "run.h5", run_dir / "run.h5")
         cmd.append("--restart")
     if perf_data is not None:
-        cmd = ["perf", "record", "-o", perf_data, "--", *cmd]
+        cmd = ["perf", "record", "-F", "200", "--call-graph", "dwarf,16384", "-o", perf_data, "--", *cmd]
     time_file = run_dir / "time-v.txt"
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     t0 = time.monotonic()
@@ -238,6 +260,8 @@ def size_result(args, case: str, dx: float, w: int, n: int, nthreads: int) -> di
     res["snapshot_seconds"] = max(0.0, warm["phases"].get("output", 0.0) - ckpt)
     res["warmup"] = warm
     res["bench_seconds"] = time.monotonic() - t0
+    res["measured_utc"] = utc_now()
+    res["git_commit"] = git_info()["commit"]
     derive(res, nthreads)
     return res
 
@@ -341,13 +365,18 @@ def profile(args, size: dict, nthreads: int) -> dict:
     m = solve(args, base / "case", base / "perf", 1, n, base / "warmup", perf_data=data)
     if m["exit_code"] != 0:
         return {"error": m.get("error", "perf record failed")}
-    r = run(["perf", "report", "--stdio", "--no-children", "-i", data, "--percent-limit", "0.3"],
-            check=False)
+    r = run(["perf", "report", "--stdio", "--no-children", "-g", "none", "-i", data,
+             "--percent-limit", "0.3"], check=False)
     (base / "perf-report.txt").write_text(r.stdout)
     rows = parse_perf_report(r.stdout, args.profile_top)
+    rc = run(["perf", "report", "--stdio", "--children", "--sort", "symbol", "-g", "none", "-i", data,
+              "--percent-limit", "1"], check=False)
+    (base / "perf-report-children.txt").write_text(rc.stdout)
+    inclusive = parse_perf_children(rc.stdout, args.profile_top + 5)
     return {"case": case, "dx": dx, "fluid": size["particles"]["fluid"], "steps": n,
-            "threads": 1, "command": "perf record bfsph-solve --restart (the measured steps); "
-            "perf report --no-children", "top": rows,
+            "threads": 1, "command": "perf record -F 200 --call-graph dwarf bfsph-solve --restart "
+            "(the measured steps); perf report --no-children / --children --sort symbol",
+            "top": rows, "inclusive": inclusive,
             "report_file": rel(base / "perf-report.txt")}
 
 
@@ -476,6 +505,15 @@ def markdown(report: dict) -> str:
                 else ""))
     L.append(f"- **code**: git {gi['commit'][:12]} on `{gi['branch']}`"
              + (" with uncommitted changes" if gi.get("dirty") else ""))
+    reused = [s for s in report["sizes"] if s.get("reused")]
+    reused_rows = [r for r in report["solver_comparison"] if r.get("reused")]
+    if reused or reused_rows:
+        when = sorted({f"{x.get('measured_utc')} UTC, git {str(x.get('git_commit'))[:12]}"
+                       for x in reused + reused_rows})
+        L.append(f"- **reused** (`--reuse`): {len(reused)} of {len(report['sizes'])} sizes and "
+                 f"{len(reused_rows)} of {len(report['solver_comparison'])} solver runs were measured "
+                 f"by an earlier invocation ({'; '.join(when)}) and read back from its "
+                 "`result.json` files and report JSON; the rest by this one")
     L.append(f"- **threads**: 1 and {p} (`bfsph-solve --threads`, OMP_NUM_THREADS set to match)")
     L.append("- **method**: per size, `bfsph-preprocess` with "
              + ", ".join(f"`{s}`" for s in COMMON_SETS)
@@ -567,8 +605,10 @@ def markdown(report: dict) -> str:
             L.append(f"perf failed: {pr['error']}")
         else:
             L.append(f"`{pr['command']}`: {pr['case']} dx = {fmt_dx(pr['dx'])} ({pr['fluid']} fluid), "
-                     f"{pr['steps']} step(s), 1 thread; share of samples, self time (full report: "
-                     f"`{pr['report_file']}`, not committed).\n")
+                     f"{pr['steps']} step(s), 1 thread; share of samples in self time, over the whole "
+                     "restarted process (its start-up — reading the checkpoint, the initial "
+                     "neighbour list — included; see `Solver::step` below for the steps' share). "
+                     f"Full report: `{pr['report_file']}` (not committed).\n")
             L.append("| self % | library | symbol |")
             L.append("|---|---|---|")
             for row in pr["top"]:
@@ -576,6 +616,16 @@ def markdown(report: dict) -> str:
                 if len(sym) > 140:
                     sym = sym[:137] + "..."
                 L.append(f"| {row['percent']:.1f} | {row['dso']} | `{sym}` |")
+            if pr.get("inclusive"):
+                L.append("\nInclusive share (the function and everything it calls; the solver's and "
+                         "Eigen's functions and the page-fault handler), from the same samples:\n")
+                L.append("| inclusive % | self % | function |")
+                L.append("|---|---|---|")
+                for row in pr["inclusive"]:
+                    sym = row["symbol"].replace("|", "\\|")
+                    if len(sym) > 140:
+                        sym = sym[:137] + "..."
+                    L.append(f"| {row['children']:.1f} | {row['self']:.1f} | `{sym}` |")
     return "\n".join(L) + "\n"
 
 
@@ -624,16 +674,24 @@ def main(argv=None) -> int:
     started = time.monotonic()
     report = {"command": "make bench" if os.environ.get("BFSPH_BENCH_FROM_MAKE") else
               "scripts/bench.py " + " ".join(argv if argv is not None else sys.argv[1:]),
-              "started_utc": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M"),
+              "started_utc": utc_now(),
               "machine": machine_info(), "git": git_info(), "threads_all": args.threads,
               "solvers": solvers, "tolerances": tolerances, "sizes": [], "solver_comparison": []}
     args.out_dir.mkdir(parents=True, exist_ok=True)
+    previous = {}
+    if args.reuse and args.report.with_suffix(".json").exists():
+        previous = json.loads(args.report.with_suffix(".json").read_text())
+    stamp = {"measured_utc": previous.get("started_utc", "?"),
+             "git_commit": previous.get("git", {}).get("commit", "?")}
     for case, dx, w, n in sizes:
         saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / "result.json"
         if args.reuse and saved.exists():
             r = json.loads(saved.read_text())
             if (r["warmup_steps"], r["measured_steps"], r["threads_all"]) == (w, n, args.threads):
                 log(f"{case} dx = {fmt_dx(dx)}: reusing {rel(saved)}")
+                for k, v in stamp.items():
+                    r.setdefault(k, v)
+                r["reused"] = True
                 report["sizes"].append(r)
                 continue
         r = size_result(args, case, dx, w, n, args.threads)
@@ -649,7 +707,19 @@ def main(argv=None) -> int:
         log(f"solver comparison at {case} dx = {fmt_dx(dx)}")
         for solver in solvers:
             for tol in tolerances:
-                report["solver_comparison"].append(solver_result(args, s, solver, tol, args.threads))
+                old = [r for r in previous.get("solver_comparison", [])
+                       if (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
+                           r["steps"]) == (case, round(dx, 12), solver, tol, args.threads,
+                                           s["measured_steps"])]
+                if old:
+                    log(f"  solver {solver}, tolerance {tol:g}: reusing the previous report's row")
+                    row = dict(old[0], reused=True)
+                    for k, v in stamp.items():
+                        row.setdefault(k, v)
+                else:
+                    row = solver_result(args, s, solver, tol, args.threads)
+                    row.update(measured_utc=utc_now(), git_commit=report["git"]["commit"])
+                report["solver_comparison"].append(row)
     if args.profile:
         if args.profile == "auto":
             target = nearest(report["sizes"], 1e5)
@@ -659,7 +729,7 @@ def main(argv=None) -> int:
         report["profile"] = profile(args, target, args.threads)
     report["targets"] = targets(report)
     report["machine"]["load_average_end"] = list(os.getloadavg())
-    report["finished_utc"] = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M")
+    report["finished_utc"] = utc_now()
     report["bench_seconds"] = time.monotonic() - started
     args.report.parent.mkdir(parents=True, exist_ok=True)
     args.report.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n")

@@ -64,6 +64,17 @@ class Parsing(unittest.TestCase):
         self.assertIn("IncompleteLUT", rows[0]["symbol"])
         self.assertEqual(rows[1]["symbol"], "clear_page_erms")
 
+    def test_perf_children(self):
+        text = ("    98.42%     0.00%  [.] main                 -      -\n"
+                "    52.89%     0.00%  [.] bfsph::solver::PpeSolver::solve     -      -\n"
+                "    31.35%     0.00%  [k] asm_exc_page_fault\n"
+                "    31.87%    24.87%  [.] Eigen::IncompleteLUT<double, int>::factorize<X>\n")
+        rows = bench.parse_perf_children(text)
+        self.assertEqual([r["symbol"] for r in rows],
+                         ["bfsph::solver::PpeSolver::solve", "asm_exc_page_fault",
+                          "Eigen::IncompleteLUT<double, int>::factorize<X>"])
+        self.assertEqual((rows[2]["children"], rows[2]["self"]), (31.87, 24.87))
+
     def test_sizes_argument(self):
         self.assertEqual(bench.parse_sizes("cadam_bump:0.04:2:4,bench_basin:0.01:1:1"),
                          [("cadam_bump", 0.04, 2, 4), ("bench_basin", 0.01, 1, 1)])

@@ -643,8 +643,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", type=Path, default=ROOT / "build" / "bin")
     ap.add_argument("--out-dir", type=Path, default=ROOT / "runs" / "bench")
-    ap.add_argument("--report", type=Path, default=ROOT / "reports" / "performance",
-                    help="writes REPORT.md and REPORT.json")
+    ap.add_argument("--report", type=Path, default=None,
+                    help="writes REPORT.md and REPORT.json (default reports/performance; with "
+                         "--quick runs/bench/quick-performance, so the committed report stays)")
     ap.add_argument("--sizes", type=parse_sizes, help="case:dx:W:N,... (default: SIZES)")
     ap.add_argument("--quick", action="store_true", help="three small sizes, one solver size")
     ap.add_argument("--solvers", help="comma-separated ppe.solver names (default: SOLVERS)")
@@ -658,6 +659,9 @@ def main(argv=None) -> int:
                     help="take a size's measurements from OUT_DIR/<case>-<dx>/result.json when it "
                          "exists (same W, N, threads) instead of rerunning it")
     args = ap.parse_args(argv)
+    if args.report is None:
+        args.report = (ROOT / "runs" / "bench" / "quick-performance" if args.quick
+                       else ROOT / "reports" / "performance")
     args.bin = args.bin.resolve()
     args.out_dir = args.out_dir.resolve()
     sizes = args.sizes or (QUICK_SIZES if args.quick else SIZES)

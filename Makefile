@@ -8,7 +8,8 @@
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
 #   make bench [BENCH_ARGS=]  solver performance, 10^4..10^6 particles -> reports/performance.*
-#                             (BENCH_ARGS=--quick: three small sizes; --profile: add a perf profile)
+#                             (BENCH_ARGS=--quick: three small sizes; --profile: a perf profile;
+#                             --reuse: keep sizes/solver runs already measured; --help: all options)
 #   make format               clang-format every source file
 
 BUILD ?= build

@@ -45,9 +45,11 @@ SIZES = [
 ]
 QUICK_SIZES = [("bench_basin", 0.08, 1, 2), ("cadam_bump", 0.04, 1, 2), ("cadam_bump", 0.02, 1, 1)]
 
-# PPE solver comparison: every ppe.solver choice of common/src/case_config.cpp (extend the list
-# when a solver is added, or pass --solvers), at these sizes (each must be in the size list).
-SOLVERS = ["bicgstab_ilut", "bicgstab_diagonal", "umfpack"]
+# PPE solver comparison at these sizes (each must be in the size list). SOLVERS = None: every
+# ppe.solver choice that `bfsph-preprocess --list-parameters` names (so a solver added to
+# common/src/case_config.cpp is benchmarked without editing this file); or a list, or --solvers.
+SOLVERS = None
+KNOWN_SOLVERS = ["bicgstab_ilut", "bicgstab_diagonal", "umfpack"]  # if the listing cannot be read
 TOLERANCES = [1e-8, 1e-6]
 SOLVER_SIZES = [("cadam_bump", 0.04), ("cadam_bump", 0.02), ("cadam_bump", 0.01)]
 QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
@@ -76,6 +78,21 @@ def parse_particle_counts(preprocess_output: str) -> dict:
         raise ValueError("no 'particles: N fluid, N wall, N dummy' line in the preprocessor output")
     fluid, wall, dummy = (int(g) for g in m.groups())
     return {"fluid": fluid, "wall": wall, "dummy": dummy, "total": fluid + wall + dummy}
+
+
+def parse_solver_choices(list_parameters_output: str) -> list:
+    """The ppe.solver choices in `bfsph-preprocess --list-parameters`:
+    '[ppe] ...' then '  solver  (one of a | b | c, default "a")'."""
+    section = None
+    for line in list_parameters_output.splitlines():
+        m = re.match(r"\[(\w+)\]", line)
+        if m:
+            section = m.group(1)
+            continue
+        m = re.match(r"\s+solver\s+\(one of ([^,]*),", line)
+        if section == "ppe" and m:
+            return [c.strip() for c in m.group(1).split("|") if c.strip()]
+    raise ValueError("no ppe.solver choices in the --list-parameters output")
 
 
 def phase_seconds(names_text: str, seconds) -> dict:
@@ -648,7 +665,7 @@ def main(argv=None) -> int:
                          "--quick runs/bench/quick-performance, so the committed report stays)")
     ap.add_argument("--sizes", type=parse_sizes, help="case:dx:W:N,... (default: SIZES)")
     ap.add_argument("--quick", action="store_true", help="three small sizes, one solver size")
-    ap.add_argument("--solvers", help="comma-separated ppe.solver names (default: SOLVERS)")
+    ap.add_argument("--solvers", help="comma-separated ppe.solver names (default: all that the preprocessor accepts)")
     ap.add_argument("--solver-sizes", help="case:dx,... (default: SOLVER_SIZES)")
     ap.add_argument("--tolerances", help="comma-separated ppe.tolerance values (default: 1e-8,1e-6)")
     ap.add_argument("--threads", type=int, default=os.cpu_count(), help="the 'all cores' count")
@@ -665,7 +682,17 @@ def main(argv=None) -> int:
     args.bin = args.bin.resolve()
     args.out_dir = args.out_dir.resolve()
     sizes = args.sizes or (QUICK_SIZES if args.quick else SIZES)
-    solvers = args.solvers.split(",") if args.solvers else SOLVERS
+    if args.solvers:
+        solvers = args.solvers.split(",")
+    elif SOLVERS is not None:
+        solvers = list(SOLVERS)
+    else:
+        try:
+            solvers = parse_solver_choices(
+                run([args.bin / "bfsph-preprocess", "--list-parameters"]).stdout)
+        except (RuntimeError, ValueError) as e:
+            log(f"could not read the solver list ({e}); using {KNOWN_SOLVERS}")
+            solvers = KNOWN_SOLVERS
     tolerances = [float(t) for t in args.tolerances.split(",")] if args.tolerances else TOLERANCES
     if args.solver_sizes is not None:
         solver_sizes = [(c, float(d)) for c, d in (x.split(":") for x in args.solver_sizes.split(",") if x)]

@@ -75,6 +75,17 @@ class Parsing(unittest.TestCase):
                           "Eigen::IncompleteLUT<double, int>::factorize<X>"])
         self.assertEqual((rows[2]["children"], rows[2]["self"]), (31.87, 24.87))
 
+    def test_solver_choices(self):
+        text = ("[time]  — time integration\n"
+                "  solver  (one of not | this, default \"not\")\n"
+                "[ppe]  — pressure Poisson equation\n"
+                "  alpha  (real in [0.0, 1.0], default 0.01)\n"
+                "  solver  (one of bicgstab_ilut | bicgstab_ilu0 | umfpack, default \"bicgstab_ilut\")\n")
+        self.assertEqual(bench.parse_solver_choices(text),
+                         ["bicgstab_ilut", "bicgstab_ilu0", "umfpack"])
+        with self.assertRaises(ValueError):
+            bench.parse_solver_choices("[ppe]\n  alpha  (real)\n")
+
     def test_sizes_argument(self):
         self.assertEqual(bench.parse_sizes("cadam_bump:0.04:2:4,bench_basin:0.01:1:1"),
                          [("cadam_bump", 0.04, 2, 4), ("bench_basin", 0.01, 1, 1)])

@@ -204,11 +204,13 @@ def read_run(run_dir: Path) -> dict:
             "ppe_iterations_max": int(it.max()) if it.size else 0,
             "ppe_residual_max": float(res.max()) if res.size else float("nan"),
             "end_time": float(f.attrs["end_time"]),
+            "log_dt": dt.tolist(), "log_ppe_iterations": it.tolist(),
+            "log_ppe_residual": res.tolist(),
         }
 
 
 def solve(args, case_dir: Path, run_dir: Path, threads: int, steps: int, restart_from: Path | None,
-          perf_data: Path | None = None) -> dict:
+          perf_data: Path | None = None, perf_delay_ms: int = 0) -> dict:
     """One bfsph-solve run in run_dir (case.h5 linked from case_dir) under /usr/bin/time -v."""
     if run_dir.exists():
         shutil.rmtree(run_dir)
@@ -220,7 +222,8 @@ def solve(args, case_dir: Path, run_dir: Path, threads: int, steps: int, restart
         shutil.copy(restart_from / "run.h5", run_dir / "run.h5")
         cmd.append("--restart")
     if perf_data is not None:
-        cmd = ["perf", "record", "-F", "200", "--call-graph", "dwarf,16384", "-o", perf_data, "--", *cmd]
+        cmd = ["perf", "record", "-F", "200", "--call-graph", "dwarf,16384", "-D", perf_delay_ms,
+               "-o", perf_data, "--", *cmd]
     time_file = run_dir / "time-v.txt"
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     t0 = time.monotonic()
@@ -241,16 +244,44 @@ def solve(args, case_dir: Path, run_dir: Path, threads: int, steps: int, restart
     return out
 
 
-def per_step(m: dict) -> dict:
-    """Per-step figures of one measured (restarted) run."""
-    n = m["steps"]
-    ph = m["phases"]
-    other = max(0.0, m["wall_seconds"] - sum(v for k, v in ph.items() if k != "other"))
-    phases = {k: ph.get(k, 0.0) / n for k in PHASES if k not in ("other",)}
-    phases["other"] = (other + ph.get("other", 0.0)) / n
-    compute = sum(phases[k] for k in COMPUTE_PHASES)
-    return {"phases_per_step": phases, "seconds_per_step": compute,
-            "checkpoint_seconds": ph.get("output", 0.0)}
+def difference(a: dict, b: dict) -> dict:
+    """Per-step figures from two restarts of the same checkpoint, `a` with 1 step and `b` with
+    1 + N: (b - a) / N, so the first step of a process (it allocates and first touches every
+    buffer, and costs up to twice a later one) cancels like the start-up does. Per-step logs
+    (dt, PPE iterations) are b's steps 2 .. N+1."""
+    n = b["steps"] - a["steps"]
+    if n <= 0:
+        raise ValueError("difference: b must run more steps than a")
+    named = [k for k in PHASES if k != "other"]
+    phases = {k: (b["phases"].get(k, 0.0) - a["phases"].get(k, 0.0)) / n for k in named}
+
+    def unattributed(m):
+        return m["wall_seconds"] - sum(m["phases"].get(k, 0.0) for k in named)
+
+    phases["other"] = (unattributed(b) - unattributed(a)) / n
+    compute = ((b["wall_seconds"] - b["phases"].get("output", 0.0)) -
+               (a["wall_seconds"] - a["phases"].get("output", 0.0))) / n
+    skip = a["steps"]
+    dt, it, res = (b[k][skip:] for k in ("log_dt", "log_ppe_iterations", "log_ppe_residual"))
+    return {"threads": b["threads"], "steps": n, "exit_code": 0,
+            "phases_per_step": phases, "seconds_per_step": compute,
+            "checkpoint_seconds": b["phases"].get("output", 0.0),
+            "dt_mean": sum(dt) / len(dt), "ppe_iterations_mean": sum(it) / len(it),
+            "ppe_iterations_max": int(max(it)), "ppe_residual_max": max(res),
+            "max_rss_bytes": max(a.get("max_rss_bytes", 0), b.get("max_rss_bytes", 0)),
+            "process_seconds": [a["process_seconds"], b["process_seconds"]],
+            "wall_seconds": [a["wall_seconds"], b["wall_seconds"]]}
+
+
+def measure(args, case_dir: Path, run_base: Path, threads: int, n: int, warm_dir: Path) -> dict:
+    """Restarts from warm_dir's checkpoint for 1 and for 1 + n steps; their difference."""
+    a = solve(args, case_dir, run_base.with_name(run_base.name + "-a"), threads, 1, warm_dir)
+    if a["exit_code"] != 0:
+        return a
+    b = solve(args, case_dir, run_base.with_name(run_base.name + "-b"), threads, 1 + n, warm_dir)
+    if b["exit_code"] != 0:
+        return b
+    return difference(a, b)
 
 
 def size_result(args, case: str, dx: float, w: int, n: int, nthreads: int) -> dict:
@@ -265,11 +296,10 @@ def size_result(args, case: str, dx: float, w: int, n: int, nthreads: int) -> di
     res = {"case": case, "dx": dx, "dir": str(base), "particles": counts, "warmup_steps": w,
            "measured_steps": n, "runs": {}}
     for t in sorted({1, nthreads}):
-        log(f"  {n} steps on {t} thread(s)")
-        m = solve(args, base / "case", base / f"threads{t}", t, n, base / "warmup")
+        log(f"  restarts of 1 and 1+{n} steps on {t} thread(s)")
+        m = measure(args, base / "case", base / f"threads{t}", t, n, base / "warmup")
         if m["exit_code"] != 0:
             raise RuntimeError(f"{case} dx={dx} on {t} threads failed: {m.get('error')}")
-        m.update(per_step(m))
         res["runs"][str(t)] = m
     # Output: the warm-up run wrote the t = 0 snapshot and one checkpoint; a restart one checkpoint.
     ckpt = res["runs"][str(nthreads)]["checkpoint_seconds"]
@@ -356,18 +386,17 @@ def solver_result(args, size: dict, solver: str, tol: float, nthreads: int) -> d
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     tag = f"{solver}-tol{tol:g}"
     sets = [f'ppe.solver="{solver}"', f"ppe.tolerance={tol:g}"]
-    log(f"  solver {solver}, tolerance {tol:g}: {n} steps on {nthreads} thread(s)")
+    log(f"  solver {solver}, tolerance {tol:g}: restarts of 1 and 1+{n} steps on {nthreads} thread(s)")
     preprocess(args, case, dx, base / f"case-{tag}", sets)
-    m = solve(args, base / f"case-{tag}", base / f"solver-{tag}", nthreads, n, base / "warmup")
+    m = measure(args, base / f"case-{tag}", base / f"solver-{tag}", nthreads, n, base / "warmup")
     row = {"case": case, "dx": dx, "fluid": size["particles"]["fluid"],
            "total": size["particles"]["total"], "solver": solver, "tolerance": tol,
            "threads": nthreads, "steps": n, "exit_code": m["exit_code"]}
     if m["exit_code"] != 0:
         row["error"] = m.get("error", "")
         return row
-    ps = per_step(m)
-    row.update({"ppe_solve_seconds_per_step": ps["phases_per_step"]["ppe_solve"],
-                "seconds_per_step": ps["seconds_per_step"],
+    row.update({"ppe_solve_seconds_per_step": m["phases_per_step"]["ppe_solve"],
+                "seconds_per_step": m["seconds_per_step"],
                 "ppe_iterations_mean": m["ppe_iterations_mean"],
                 "ppe_iterations_max": m["ppe_iterations_max"],
                 "ppe_residual_max": m["ppe_residual_max"], "max_rss_bytes": m["max_rss_bytes"]})
@@ -378,8 +407,12 @@ def profile(args, size: dict, nthreads: int) -> dict:
     case, dx, n = size["case"], size["dx"], size["measured_steps"]
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     data = base / "perf.data"
-    log(f"perf record: {case} dx = {fmt_dx(dx)}, {n} steps on 1 thread")
-    m = solve(args, base / "case", base / "perf", 1, n, base / "warmup", perf_data=data)
+    # Skip the start-up and the first step: recording starts after the time the 1-step restart
+    # of the measurement took as a whole process.
+    delay = int(1000 * size["runs"]["1"]["process_seconds"][0])
+    log(f"perf record: {case} dx = {fmt_dx(dx)}, 1+{n} steps on 1 thread, the first {delay} ms skipped")
+    m = solve(args, base / "case", base / "perf", 1, 1 + n, base / "warmup", perf_data=data,
+              perf_delay_ms=delay)
     if m["exit_code"] != 0:
         return {"error": m.get("error", "perf record failed")}
     r = run(["perf", "report", "--stdio", "--no-children", "-g", "none", "-i", data,
@@ -391,8 +424,9 @@ def profile(args, size: dict, nthreads: int) -> dict:
     (base / "perf-report-children.txt").write_text(rc.stdout)
     inclusive = parse_perf_children(rc.stdout, args.profile_top + 5)
     return {"case": case, "dx": dx, "fluid": size["particles"]["fluid"], "steps": n,
-            "threads": 1, "command": "perf record -F 200 --call-graph dwarf bfsph-solve --restart "
-            "(the measured steps); perf report --no-children / --children --sort symbol",
+            "delay_ms": delay, "threads": 1,
+            "command": f"perf record -F 200 --call-graph dwarf -D {delay} bfsph-solve --restart "
+            f"--max-steps {1 + n}; perf report --no-children / --children --sort symbol",
             "top": rows, "inclusive": inclusive,
             "report_file": rel(base / "perf-report.txt")}
 
@@ -534,22 +568,25 @@ def markdown(report: dict) -> str:
     L.append(f"- **threads**: 1 and {p} (`bfsph-solve --threads`, OMP_NUM_THREADS set to match)")
     L.append("- **method**: per size, `bfsph-preprocess` with "
              + ", ".join(f"`{s}`" for s in COMMON_SETS)
-             + " (no output inside a run); a warm-up run of W steps; then two `bfsph-solve --restart "
-             "--max-steps N` runs from its checkpoint (1 thread, all cores) under `/usr/bin/time -v`. "
-             "A restarted process times only its own N steps (`run.h5` /timing, /log), so warm-up is "
-             "excluded and both thread counts time the same steps. Seconds per step = (wall − output) / N; "
+             + " (no output inside a run); a warm-up run of W steps; then, per thread count (1, all cores), "
+             "two `bfsph-solve --restart` runs from its checkpoint, `--max-steps 1` and `--max-steps 1+N`, "
+             "under `/usr/bin/time -v`. A restarted process times only its own steps (`run.h5` "
+             "/timing, /log); the difference of the two, divided by N, leaves out the warm-up, the "
+             "start-up and the first step of a process (which allocates and first touches every "
+             "buffer), and all thread counts and solvers time the same steps. Seconds per step = "
+             "Δ(wall − output) / N; "
              "`other` = wall time outside the named phases (Δt choice, guards, logging). Particle counts "
              "include wall and dummy particles unless labelled fluid.\n")
 
     L.append("## Scaling\n")
-    L.append("| case | dx [m] | fluid | all particles | W+N steps | threads | s/step | particle-steps/s "
+    L.append("| case | dx [m] | fluid | all particles | W+1+N steps | threads | s/step | particle-steps/s "
              "| µs/particle-step | PPE it/step | mean dt [s] | s per simulated s | peak RSS [MiB] "
              "| B/particle | B/fluid particle |")
     L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in report["sizes"]:
         for t, m in s["runs"].items():
             L.append(f"| {s['case']} | {fmt_dx(s['dx'])} | {s['particles']['fluid']} | "
-                     f"{s['particles']['total']} | {s['warmup_steps']}+{s['measured_steps']} | {t} | "
+                     f"{s['particles']['total']} | {s['warmup_steps']}+1+{s['measured_steps']} | {t} | "
                      f"{g3(m['seconds_per_step'])} | {g3(m['particle_steps_per_second'])} | "
                      f"{g3(m['seconds_per_particle_step'] * 1e6)} | {m['ppe_iterations_mean']:.1f} | "
                      f"{g3(m['dt_mean'])} | {g3(m['seconds_per_simulated_second'])} | "
@@ -599,7 +636,7 @@ def markdown(report: dict) -> str:
              f"measured ones on {p} threads, output amortised as above.\n")
 
     L.append("## PPE solvers\n")
-    L.append("Same N steps restarted from the same warm-up checkpoint, "
+    L.append("The same N steps (1+N minus 1, restarted from the same warm-up checkpoint), "
              f"{p} threads, `--set ppe.solver=... --set ppe.tolerance=...`. Solvers: "
              + ", ".join(f"`{s}`" for s in report["solvers"]) + ".\n")
     L.append("| case | dx | fluid | solver | tolerance | ppe_solve s/step | PPE it/step (max) "
@@ -622,9 +659,10 @@ def markdown(report: dict) -> str:
             L.append(f"perf failed: {pr['error']}")
         else:
             L.append(f"`{pr['command']}`: {pr['case']} dx = {fmt_dx(pr['dx'])} ({pr['fluid']} fluid), "
-                     f"{pr['steps']} step(s), 1 thread; share of samples in self time, over the whole "
-                     "restarted process (its start-up — reading the checkpoint, the initial "
-                     "neighbour list — included; see `Solver::step` below for the steps' share). "
+                     f"the last {pr['steps']} of 1+{pr['steps']} restarted step(s), 1 thread (recording "
+                     f"starts {pr['delay_ms']} ms in, the duration of the 1-step restart, so "
+                     "start-up and first step are left out, approximately; the closing checkpoint "
+                     "is in); share of samples in self time. "
                      f"Full report: `{pr['report_file']}` (not committed).\n")
             L.append("| self % | library | symbol |")
             L.append("|---|---|---|")
@@ -742,14 +780,25 @@ def main(argv=None) -> int:
                        if (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
                            r["steps"]) == (case, round(dx, 12), solver, tol, args.threads,
                                            s["measured_steps"])]
-                if old:
+                saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / f"solver-{solver}-tol{tol:g}.json"
+                if args.reuse and saved.exists():
+                    row = json.loads(saved.read_text())
+                    if (row["threads"], row["steps"]) != (args.threads, s["measured_steps"]):
+                        row = None
+                    elif "reused" not in row:
+                        log(f"  solver {solver}, tolerance {tol:g}: reusing {rel(saved)}")
+                        row["reused"] = True
+                else:
+                    row = None
+                if row is None and old:
                     log(f"  solver {solver}, tolerance {tol:g}: reusing the previous report's row")
                     row = dict(old[0], reused=True)
                     for k, v in stamp.items():
                         row.setdefault(k, v)
-                else:
+                if row is None:
                     row = solver_result(args, s, solver, tol, args.threads)
                     row.update(measured_utc=utc_now(), git_commit=report["git"]["commit"])
+                    saved.write_text(json.dumps(row, indent=1) + "\n")
                 report["solver_comparison"].append(row)
     if args.profile:
         if args.profile == "auto":

@@ -86,6 +86,27 @@ class Parsing(unittest.TestCase):
         with self.assertRaises(ValueError):
             bench.parse_solver_choices("[ppe]\n  alpha  (real)\n")
 
+    def test_difference_of_two_restarts(self):
+        def run(steps, wall, ph, dt, it):
+            return {"threads": 2, "steps": steps, "wall_seconds": wall, "phases": ph,
+                    "log_dt": dt, "log_ppe_iterations": it, "log_ppe_residual": [1e-9] * steps,
+                    "max_rss_bytes": 100 * steps, "process_seconds": wall + 1}
+        a = run(1, 5.0, {"neighbours": 1.0, "ppe_solve": 3.0, "output": 0.5}, [1e-4], [9])
+        b = run(3, 8.0, {"neighbours": 1.4, "ppe_solve": 5.0, "output": 0.6}, [1e-4, 0.01, 0.02],
+                [9, 2, 4])
+        d = bench.difference(a, b)
+        self.assertEqual(d["steps"], 2)
+        self.assertAlmostEqual(d["phases_per_step"]["neighbours"], 0.2)
+        self.assertAlmostEqual(d["phases_per_step"]["ppe_solve"], 1.0)
+        self.assertAlmostEqual(d["seconds_per_step"], ((8.0 - 0.6) - (5.0 - 0.5)) / 2)
+        # unattributed: b 8 - 7 = 1.0, a 5 - 4.5 = 0.5
+        self.assertAlmostEqual(d["phases_per_step"]["other"], 0.25)
+        self.assertAlmostEqual(d["dt_mean"], 0.015)  # b's steps after the first
+        self.assertEqual((d["ppe_iterations_mean"], d["ppe_iterations_max"]), (3.0, 4))
+        self.assertEqual(d["max_rss_bytes"], 300)
+        with self.assertRaises(ValueError):
+            bench.difference(b, a)
+
     def test_sizes_argument(self):
         self.assertEqual(bench.parse_sizes("cadam_bump:0.04:2:4,bench_basin:0.01:1:1"),
                          [("cadam_bump", 0.04, 2, 4), ("bench_basin", 0.01, 1, 1)])

@@ -54,8 +54,14 @@ TOLERANCES = [1e-8, 1e-6]
 SOLVER_SIZES = [("cadam_bump", 0.04), ("cadam_bump", 0.02), ("cadam_bump", 0.01)]
 QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
 
+# Saved results of an older measurement method are not reused.
+METHOD = "restart-1-vs-1+N"
+
 PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
-COMPUTE_PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
+COMPUTE_# Saved results of an older measurement method are not reused.
+METHOD = "restart-1-vs-1+N"
+
+PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
 
 # Settings applied to every benchmark case: no snapshot and no timed checkpoint inside a run.
 COMMON_SETS = ["time.output_interval=100000", "time.checkpoint_interval=1000000"]
@@ -756,7 +762,8 @@ def main(argv=None) -> int:
         saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / "result.json"
         if args.reuse and saved.exists():
             r = json.loads(saved.read_text())
-            if (r["warmup_steps"], r["measured_steps"], r["threads_all"]) == (w, n, args.threads):
+            if (r["warmup_steps"], r["measured_steps"], r["threads_all"], r.get("method")) == (
+                    w, n, args.threads, METHOD):
                 log(f"{case} dx = {fmt_dx(dx)}: reusing {rel(saved)}")
                 for k, v in stamp.items():
                     r.setdefault(k, v)
@@ -765,6 +772,7 @@ def main(argv=None) -> int:
                 continue
         r = size_result(args, case, dx, w, n, args.threads)
         r["threads_all"] = args.threads
+        r["method"] = METHOD
         saved.write_text(json.dumps(r, indent=1) + "\n")
         report["sizes"].append(r)
     by_key = {(s["case"], round(s["dx"], 12)): s for s in report["sizes"]}
@@ -777,7 +785,7 @@ def main(argv=None) -> int:
         for solver in solvers:
             for tol in tolerances:
                 old = [r for r in previous.get("solver_comparison", [])
-                       if (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
+                       if r.get("method") == METHOD and (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
                            r["steps"]) == (case, round(dx, 12), solver, tol, args.threads,
                                            s["measured_steps"])]
                 saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / f"solver-{solver}-tol{tol:g}.json"
@@ -797,7 +805,8 @@ def main(argv=None) -> int:
                         row.setdefault(k, v)
                 if row is None:
                     row = solver_result(args, s, solver, tol, args.threads)
-                    row.update(measured_utc=utc_now(), git_commit=report["git"]["commit"])
+                    row.update(measured_utc=utc_now(), git_commit=report["git"]["commit"],
+                               method=METHOD)
                     saved.write_text(json.dumps(row, indent=1) + "\n")
                 report["solver_comparison"].append(row)
     if args.profile:

@@ -58,10 +58,7 @@ QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
 METHOD = "restart-1-vs-1+N"
 
 PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
-COMPUTE_# Saved results of an older measurement method are not reused.
-METHOD = "restart-1-vs-1+N"
-
-PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
+COMPUTE_PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
 
 # Settings applied to every benchmark case: no snapshot and no timed checkpoint inside a run.
 COMMON_SETS = ["time.output_interval=100000", "time.checkpoint_interval=1000000"]

@@ -150,6 +150,15 @@ def run(cmd, cwd=ROOT, check=True, env=None) -> subprocess.CompletedProcess:
     return r
 
 
+def method_of(size_result: dict) -> str:
+    """The measurement method of a saved size result (results saved before the field existed:
+    from the shape of what the difference of two restarts stores)."""
+    if "method" in size_result:
+        return size_result["method"]
+    first = next(iter(size_result["runs"].values()))
+    return METHOD if isinstance(first.get("process_seconds"), list) else "restart-N"
+
+
 def utc_now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M")
 
@@ -759,7 +768,7 @@ def main(argv=None) -> int:
         saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / "result.json"
         if args.reuse and saved.exists():
             r = json.loads(saved.read_text())
-            if (r["warmup_steps"], r["measured_steps"], r["threads_all"], r.get("method")) == (
+            if (r["warmup_steps"], r["measured_steps"], r["threads_all"], method_of(r)) == (
                     w, n, args.threads, METHOD):
                 log(f"{case} dx = {fmt_dx(dx)}: reusing {rel(saved)}")
                 for k, v in stamp.items():

@@ -419,9 +419,10 @@ def profile(args, size: dict, nthreads: int) -> dict:
     case, dx, n = size["case"], size["dx"], size["measured_steps"]
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     data = base / "perf.data"
-    # Skip the start-up and the first step: recording starts after the time the 1-step restart
-    # of the measurement took as a whole process.
-    delay = int(1000 * size["runs"]["1"]["process_seconds"][0])
+    # Skip most of the start-up and first step: recording starts after half the time the 1-step
+    # restart of the measurement took as a whole process (all of it can exceed the whole of this
+    # run when the machine's load changes, leaving no samples).
+    delay = int(500 * size["runs"]["1"]["process_seconds"][0])
     log(f"perf record: {case} dx = {fmt_dx(dx)}, 1+{n} steps on 1 thread, the first {delay} ms skipped")
     m = solve(args, base / "case", base / "perf", 1, 1 + n, base / "warmup", perf_data=data,
               perf_delay_ms=delay)
@@ -431,6 +432,9 @@ def profile(args, size: dict, nthreads: int) -> dict:
              "--percent-limit", "0.3"], check=False)
     (base / "perf-report.txt").write_text(r.stdout)
     rows = parse_perf_report(r.stdout, args.profile_top)
+    if not rows:
+        return {"error": f"perf recorded no samples after the {delay} ms delay; see "
+                         f"{rel(base / 'perf-report.txt')}"}
     rc = run(["perf", "report", "--stdio", "--children", "--sort", "symbol", "-g", "none", "-i", data,
               "--percent-limit", "1"], check=False)
     (base / "perf-report-children.txt").write_text(rc.stdout)
@@ -671,10 +675,10 @@ def markdown(report: dict) -> str:
             L.append(f"perf failed: {pr['error']}")
         else:
             L.append(f"`{pr['command']}`: {pr['case']} dx = {fmt_dx(pr['dx'])} ({pr['fluid']} fluid), "
-                     f"the last {pr['steps']} of 1+{pr['steps']} restarted step(s), 1 thread (recording "
-                     f"starts {pr['delay_ms']} ms in, the duration of the 1-step restart, so "
-                     "start-up and first step are left out, approximately; the closing checkpoint "
-                     "is in); share of samples in self time. "
+                     f"1+{pr['steps']} restarted steps, 1 thread; recording starts {pr['delay_ms']} ms in, "
+                     "half the duration of the 1-step restart, so most of the start-up is left "
+                     "out but part of the first step may be in (approximate), and the closing "
+                     "checkpoint is in; share of samples in self time. "
                      f"Full report: `{pr['report_file']}` (not committed).\n")
             L.append("| self % | library | symbol |")
             L.append("|---|---|---|")

@@ -563,7 +563,7 @@ def markdown(report: dict) -> str:
     L.append("# bfsph solver performance\n")
     L.append(f"Written by `{report['command']}` ({report['started_utc']} – {report['finished_utc']} "
              f"UTC, {report['bench_seconds'] / 60:.1f} min); every number below comes from that run "
-             "(`reports/performance.json` holds all of them).\n")
+             f"(`{report.get('json', 'reports/performance.json')}` holds all of them).\n")
     L.append(f"- **machine**: {mi.get('cpu_model')}, {mi['cores']} cores, "
              f"{mi.get('memory_bytes', 0) / 2**30:.1f} GiB RAM, Linux {mi['kernel']}; load average "
              f"{mi['load_average_start'][0]:.2f} at the start, {mi['load_average_end'][0]:.2f} at the end"
@@ -713,10 +713,11 @@ def parse_sizes(text: str) -> list:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", type=Path, default=ROOT / "build" / "bin")
-    ap.add_argument("--out-dir", type=Path, default=ROOT / "runs" / "bench")
+    ap.add_argument("--out-dir", type=Path, default=None,
+                    help="run folders (default runs/bench, with --quick runs/bench-quick)")
     ap.add_argument("--report", type=Path, default=None,
                     help="writes REPORT.md and REPORT.json (default reports/performance; with "
-                         "--quick runs/bench/quick-performance, so the committed report stays)")
+                         "--quick runs/bench-quick/performance, so the committed report stays)")
     ap.add_argument("--sizes", type=parse_sizes, help="case:dx:W:N,... (default: SIZES)")
     ap.add_argument("--quick", action="store_true", help="three small sizes, one solver size")
     ap.add_argument("--solvers", help="comma-separated ppe.solver names (default: all that the preprocessor accepts)")
@@ -730,8 +731,10 @@ def main(argv=None) -> int:
                     help="take a size's measurements from OUT_DIR/<case>-<dx>/result.json when it "
                          "exists (same W, N, threads) instead of rerunning it")
     args = ap.parse_args(argv)
+    if args.out_dir is None:
+        args.out_dir = ROOT / "runs" / ("bench-quick" if args.quick else "bench")
     if args.report is None:
-        args.report = (ROOT / "runs" / "bench" / "quick-performance" if args.quick
+        args.report = (ROOT / "runs" / "bench-quick" / "performance" if args.quick
                        else ROOT / "reports" / "performance")
     args.bin = args.bin.resolve()
     args.out_dir = args.out_dir.resolve()
@@ -757,8 +760,14 @@ def main(argv=None) -> int:
               file=sys.stderr)
         return 1
     started = time.monotonic()
-    report = {"command": "make bench" if os.environ.get("BFSPH_BENCH_FROM_MAKE") else
-              "scripts/bench.py " + " ".join(argv if argv is not None else sys.argv[1:]),
+    script_args = [a for a in (argv if argv is not None else sys.argv[1:])]
+    if os.environ.get("BFSPH_BENCH_FROM_MAKE"):
+        shown = [a for k, a in enumerate(script_args)
+                 if a != "--bin" and not (k > 0 and script_args[k - 1] == "--bin")]
+        command = "make bench" + (f" BENCH_ARGS='{' '.join(shown)}'" if shown else "")
+    else:
+        command = "scripts/bench.py " + " ".join(script_args)
+    report = {"command": command.strip(), "json": rel(args.report.with_suffix(".json")),
               "started_utc": utc_now(),
               "machine": machine_info(), "git": git_info(), "threads_all": args.threads,
               "solvers": solvers, "tolerances": tolerances, "sizes": [], "solver_comparison": []}

@@ -11,6 +11,9 @@
 #   make fuzz [FUZZ_SECONDS=60]   libFuzzer on the case-file and bed-table parsers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
 #   make new-case NAME=<name> BED=<profile.csv or CAD file>   scaffold geometries/<name>/
+#   make bench [BENCH_ARGS=]  solver performance, 10^4..10^6 particles -> reports/performance.*
+#                             (BENCH_ARGS=--quick: three small sizes; --profile: a perf profile;
+#                             --reuse: keep sizes/solver runs already measured; --help: all options)
 #   make format               clang-format every source file
 
 BUILD ?= build
@@ -18,7 +21,7 @@ JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
 CASES := $(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml)))
 
-.PHONY: deps configure build test demo case cases bench-operators bench-still-water alpha-sweep fuzz report new-case format clean
+.PHONY: deps configure build test demo case cases bench bench-operators bench-still-water alpha-sweep fuzz report new-case format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -77,6 +80,11 @@ new-case:
 	@$(if $(filter command line,$(origin NAME)),,$(error make new-case needs NAME=<name>))
 	@$(if $(BED),,$(error make new-case needs BED=<profile.csv or CAD file>))
 	@/usr/bin/python3 scripts/new_case.py "$(NAME)" "$(BED)" --geometries geometries --preprocess $(BIN)/bfsph-preprocess
+# Solver performance (issue #6): scaling 10^4..10^6 particles on 1 thread and all cores, time per
+# phase, memory, OpenMP efficiency, PPE solver comparison, targets (about 20 minutes, 2 cores).
+BENCH_ARGS ?=
+bench: build
+	BFSPH_BENCH_FROM_MAKE=1 /usr/bin/python3 scripts/bench.py --bin $(BIN) $(BENCH_ARGS)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

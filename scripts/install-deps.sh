@@ -14,6 +14,7 @@ packages=(
   gnuplot-nox
   python3-h5py python3-numpy
   clang libclang-rt-dev  # make fuzz: clang++ with libFuzzer and the sanitizer runtimes
+  time
 )
 missing=()
 for p in "${packages[@]}"; do

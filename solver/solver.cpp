@@ -324,7 +324,8 @@ void Solver::solve_pressure(double dt) {
   // Fluid only: wall and dummy values are extrapolations of q, and above the water line their
   // p = q − ρgy < 0 is what keeps the hydrostatic gradient exact there (clipping them moved still
   // water at 0.37 √(gH)).
-  if (config_.ppe.clip_negative_pressure)
+  // A closed box has no absolute pressure level (its mean is fixed at zero), so nothing to clip.
+  if (config_.ppe.clip_negative_pressure && config_.free_surface.detection != "none")
     for (std::size_t i = 0; i < pa.size(); ++i)
       if (pa.kind[i] == 0 && pa.p[i] < 0) {
         pa.p[i] = 0;

@@ -148,8 +148,8 @@ const ParameterTable<PpeConfig>& ppe_table() {
                   "where alpha acts: on compression only; also on expansion away from the free "
                   "surface (no surface particle in the support); or on both everywhere")
           .boolean("clip_negative_pressure", &PpeConfig::clip_negative_pressure, true,
-                   "set p < 0 to 0 after each solve (MPS practice, Koshizuka & Oka 1996): no "
-                   "tension pulls splashes apart")
+                   "set fluid p < 0 to 0 after each solve (MPS practice, Koshizuka & Oka 1996): "
+                   "no tension pulls splashes apart; ignored in a closed domain")
           .real("ilut_drop_tolerance", &PpeConfig::ilut_drop_tolerance, 1e-4, 0.0, 1.0,
                 "bicgstab_ilut: entries below this times the row norm are "
                 "dropped from the incomplete factors")

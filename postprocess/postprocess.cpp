@@ -334,8 +334,17 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
     front_Z = dimensionless_front(in, h.front);
     write_front_csv(out / "front.csv", h.front, front_Z);
     summary.column_width = in.column_width;
+    // A measured front beyond the far wall (Martin & Moyce's channel was longer than this tank)
+    // has nothing to compare with: the simulated front stops at the wall.
+    const double wall_Z = (in.config.geometry.x_max - in.config.geometry.x_min) / in.column_width;
     for (const auto& ref : in.front_refs) {
-      summary.fronts.push_back({ref.label, ref.file, compare(front_Z, ref.series)});
+      Series inside;
+      for (std::size_t k = 0; k < ref.series.size(); ++k)
+        if (ref.series.value[k] < wall_Z) {
+          inside.t.push_back(ref.series.t[k]);
+          inside.value.push_back(ref.series.value[k]);
+        }
+      summary.fronts.push_back({ref.label, ref.file, compare(front_Z, inside)});
       log << "  front vs " << ref.label << ": RMSE(Z) " << summary.fronts.back().comparison.rmse
           << " over " << summary.fronts.back().comparison.points << " points\n";
     }

@@ -194,7 +194,9 @@ def preprocess(args, case: str, dx: float, out: Path, extra_sets=()) -> dict:
     return parse_particle_counts(stamp.read_text())
 
 
-def read_run(run_dir: Path) -> dict:
+def read_run(run_dir: Path, last_steps: int | None = None) -> dict:
+    """The run file's figures; with last_steps, only that many final steps of the per-step log
+    (a restart's run.h5 carries the whole log since step 0, from the checkpoint)."""
     import h5py
     import numpy as np
     with h5py.File(run_dir / "run.h5", "r") as f:
@@ -206,6 +208,8 @@ def read_run(run_dir: Path) -> dict:
         dt = np.asarray(f["log/dt"][()], dtype=float)
         it = np.asarray(f["log/ppe_iterations"][()], dtype=float)
         res = np.asarray(f["log/ppe_residual"][()], dtype=float)
+        if last_steps is not None and dt.size > last_steps:
+            dt, it, res = dt[-last_steps:], it[-last_steps:], res[-last_steps:]
         return {
             "status": status,
             "wall_seconds": float(f.attrs["wall_seconds"]),
@@ -250,7 +254,7 @@ def solve(args, case_dir: Path, run_dir: Path, threads: int, steps: int, restart
         lines = [l for l in (r.stderr or "").splitlines() if l.strip()]
         out["error"] = lines[-1] if lines else f"exit {r.returncode}"
         return out
-    out.update(read_run(run_dir))
+    out.update(read_run(run_dir, steps if restart_from is not None else None))
     if out["steps_logged"] != steps:
         raise RuntimeError(f"{run_dir}: logged {out['steps_logged']} steps, expected {steps}")
     return out

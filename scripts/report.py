@@ -302,13 +302,22 @@ def sort_key(r):
 
 
 def write_report(runs_dir, geometries_dir, out_dir, repo):
-    folders = sorted(os.path.join(runs_dir, d) for d in os.listdir(runs_dir)
-                     if not d.startswith(".") and os.path.isdir(os.path.join(runs_dir, d))) \
-        if os.path.isdir(runs_dir) else []
-    runs = sorted((read_run(f) for f in folders), key=sort_key)
     cases = sorted(d for d in os.listdir(geometries_dir)
                    if os.path.isfile(os.path.join(geometries_dir, d, "case.toml"))) \
         if os.path.isdir(geometries_dir) else []
+
+    # A run folder is named <case>-<dx>... (scripts/run_case.sh) or holds a stage's output;
+    # anything else under runs/ (the benchmark's and the alpha sweep's work folders) is not one.
+    def is_run_folder(d):
+        path = os.path.join(runs_dir, d)
+        return (not d.startswith(".") and os.path.isdir(path) and
+                (any(d.startswith(c + "-") for c in cases) or
+                 any(os.path.exists(os.path.join(path, f))
+                     for f in ("summary.json", "run.h5", "case.h5"))))
+
+    folders = sorted(os.path.join(runs_dir, d) for d in os.listdir(runs_dir)
+                     if is_run_folder(d)) if os.path.isdir(runs_dir) else []
+    runs = sorted((read_run(f) for f in folders), key=sort_key)
     run_cases = sorted({r["case"] for r in runs})
 
     os.makedirs(out_dir, exist_ok=True)

@@ -514,9 +514,11 @@ def targets(report: dict) -> list:
     # 3. OpenMP efficiency, operators and assembly, every size with >= 5e4 fluid particles.
     big = [s for s in sizes if s["particles"]["fluid"] >= 5e4 and "omp_efficiency" in s]
     for phase in ("operators", "ppe_assembly"):
-        if not big:
-            break
-        worst = min(big, key=lambda s: s["omp_efficiency"][phase])
+        # A phase too short to time (its difference of restarts <= 0) has no efficiency.
+        timed = [s for s in big if s["omp_efficiency"].get(phase) is not None]
+        if not timed:
+            continue
+        worst = min(timed, key=lambda s: s["omp_efficiency"][phase])
         e = worst["omp_efficiency"][phase]
         rows.append({"target": f"OpenMP efficiency of {phase} >= 80 %",
                      "measured": f"{100 * e:.0f} % (lowest over sizes >= 5e4 fluid: {worst['case']} "

@@ -36,7 +36,8 @@ int print_bed_extent(const std::string& file, const std::string& group) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"bfsph-preprocess: bed geometry -> smooth h(x) -> particles in the (xi, zeta) plane"};
+  CLI::App app{
+      "bfsph-preprocess: bed geometry -> smooth h(x) -> particles in the (xi, zeta) plane"};
   std::string case_file, out_dir;
   bool list = false;
   std::vector<std::string> overrides;
@@ -71,7 +72,8 @@ int main(int argc, char** argv) {
     for (const auto& w : result.bed.warnings) std::cerr << "warning: " << w << "\n";
     bfsph::write_outputs(result, out_dir);
     bfsph::print_report(result, std::cout);
-    std::cout << "  wrote " << out_dir << "/{case.h5, case.resolved.toml, bottom.csv, initial.vtu}\n";
+    std::cout << "  wrote " << out_dir
+              << "/{case.h5, case.resolved.toml, bottom.csv, initial.vtu}\n";
     return 0;
   } catch (const bfsph::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -70,7 +70,8 @@ BedReport check_bed(const BedProfile& profile, const CubicSpline& bed, const Cas
     }
   };
   for (std::size_t k = 0; k < profile.x.size(); ++k)
-    if (profile.x[k] >= g.x_min && profile.x[k] <= g.x_max) deviation_at(profile.x[k], profile.z[k]);
+    if (profile.x[k] >= g.x_min && profile.x[k] <= g.x_max)
+      deviation_at(profile.x[k], profile.z[k]);
   const double ds = fine_spacing(c);
   for (double x = g.x_min; x <= g.x_max; x += ds) {
     deviation_at(x, profile_value(profile, x));
@@ -86,8 +87,8 @@ BedReport check_bed(const BedProfile& profile, const CubicSpline& bed, const Cas
   }
   if (r.max_slope > g.max_slope) {
     std::ostringstream os;
-    os << g.bottom.string() << ": the bed slope |dh/dx| reaches " << r.max_slope << " at x = "
-       << r.slope_x << ", above geometry.max_slope = " << g.max_slope
+    os << g.bottom.string() << ": the bed slope |dh/dx| reaches " << r.max_slope
+       << " at x = " << r.slope_x << ", above geometry.max_slope = " << g.max_slope
        << " (raise geometry.smoothing_length or geometry.max_slope)";
     throw InputError(os.str());
   }
@@ -105,8 +106,8 @@ BedReport check_bed(const BedProfile& profile, const CubicSpline& bed, const Cas
   r.curvature_jump = r.max_curvature > 0 ? worst / r.max_curvature : 0;
   if (r.max_curvature * dx > 1e-3 && r.curvature_jump > 0.25) {
     std::ostringstream os;
-    os << "h'' is not resolved by the particle spacing: it changes by "
-       << std::setprecision(3) << 100 * r.curvature_jump << " % of max |h''| = " << r.max_curvature
+    os << "h'' is not resolved by the particle spacing: it changes by " << std::setprecision(3)
+       << 100 * r.curvature_jump << " % of max |h''| = " << r.max_curvature
        << " 1/m between columns near x = " << worst_x << " (dx = " << dx
        << "); raise geometry.smoothing_length to a few dx";
     r.warnings.push_back(os.str());
@@ -187,12 +188,12 @@ void print_report(const PreprocessResult& r, std::ostream& os) {
   os << std::setprecision(4);
   os << "case " << c.info.name << " (" << c.source.string() << ")\n";
   os << "  bed: " << r.profile.x.size() << " points from " << c.geometry.bottom.filename().string()
-     << ", x in [" << r.profile.x.front() << ", " << r.profile.x.back()
-     << "] m; smoothing length " << c.geometry.smoothing_length << " m\n";
-  os << "  spline: " << r.data.bottom.knots().size() << " knots; max |h - h_input| = "
-     << r.bed.max_deviation << " m at x = " << r.bed.deviation_x << "; max |h'| = "
-     << r.bed.max_slope << " at x = " << r.bed.slope_x << "; max |h''| = " << r.bed.max_curvature
-     << " 1/m at x = " << r.bed.curvature_x << "\n";
+     << ", x in [" << r.profile.x.front() << ", " << r.profile.x.back() << "] m; smoothing length "
+     << c.geometry.smoothing_length << " m\n";
+  os << "  spline: " << r.data.bottom.knots().size()
+     << " knots; max |h - h_input| = " << r.bed.max_deviation << " m at x = " << r.bed.deviation_x
+     << "; max |h'| = " << r.bed.max_slope << " at x = " << r.bed.slope_x
+     << "; max |h''| = " << r.bed.max_curvature << " 1/m at x = " << r.bed.curvature_x << "\n";
   os << "  water: area " << r.water_area << " m2 (area/dx^2 = " << r.water_area / (dx * dx)
      << ")\n";
   os << "  particles: " << pa.count(ParticleKind::fluid) << " fluid, "

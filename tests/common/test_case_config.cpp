@@ -134,10 +134,9 @@ TEST(CaseConfig, SyntaxErrorIsReported) {
 
 TEST(CaseConfig, ReferenceMustNameADeclaredGauge) {
   testing::TempDir dir;
-  const auto msg = error_of(std::string(minimal) +
-                            "[[reference]]\ngauge = \"G1\"\nfile = \"bed.csv\"\n");
-  EXPECT_NE(msg.find("reference[0].gauge = \"G1\" names no declared [[gauge]]"),
-            std::string::npos)
+  const auto msg =
+      error_of(std::string(minimal) + "[[reference]]\ngauge = \"G1\"\nfile = \"bed.csv\"\n");
+  EXPECT_NE(msg.find("reference[0].gauge = \"G1\" names no declared [[gauge]]"), std::string::npos)
       << msg;
 }
 

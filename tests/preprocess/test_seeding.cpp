@@ -39,7 +39,8 @@ TEST(WaterRegions, LevelOverASillFillsBelowTheLevelAndAboveTheBed) {
   const auto water = build_water_regions(s.config, s.bed, 0.005);
   // Exact area: 0.2 * 4 minus the bed below the level (integrated numerically here).
   double expected = 0;
-  for (double x = 0.0005; x < 4; x += 0.001) expected += std::max(0.0, 0.2 - s.bed.value(x)) * 0.001;
+  for (double x = 0.0005; x < 4; x += 0.001)
+    expected += std::max(0.0, 0.2 - s.bed.value(x)) * 0.001;
   EXPECT_NEAR(water.area, expected, 1e-4);
   EXPECT_GE(water.rings.size(), 2u);  // the sill crest splits the water in two
   const auto seeded = seed_particles(water, s.bed, {0, 4, 0.02, 3, 0});
@@ -88,8 +89,7 @@ TEST(Seeding, ALidClipsTheWaterAndAddsLayersAboveTheTopLikeTheBed) {
 
 TEST(Seeding, ParticleCountMatchesAreaWithinOneRowAcrossSpacings) {
   for (double dx : {0.05, 0.025, 0.0125}) {
-    const auto s =
-        sill_case("[[fluid]]\ntype = \"level\"\nlevel = 0.5\nx0 = 0.0\nx1 = 3.5\n", dx);
+    const auto s = sill_case("[[fluid]]\ntype = \"level\"\nlevel = 0.5\nx0 = 0.0\nx1 = 3.5\n", dx);
     const auto water = build_water_regions(s.config, s.bed, dx / 4);
     const auto seeded = seed_particles(water, s.bed, {0, 4, dx, 3, 0});
     const auto n = static_cast<double>(seeded.particles.count(ParticleKind::fluid));
@@ -118,7 +118,8 @@ TEST(Seeding, WallLayersFillTheSupport) {
 
 TEST(WaterRegions, PolygonIsClippedByTheBed) {
   const auto s = sill_case(
-      "[[fluid]]\ntype = \"polygon\"\npoints = [[1.5, -1.0], [2.5, -1.0], [2.5, 0.4], [1.5, 0.4]]\n",
+      "[[fluid]]\ntype = \"polygon\"\npoints = [[1.5, -1.0], [2.5, -1.0], [2.5, 0.4], [1.5, "
+      "0.4]]\n",
       0.02);
   const auto water = build_water_regions(s.config, s.bed, 0.005);
   double expected = 0;
@@ -143,8 +144,7 @@ TEST(WaterRegions, RegionBelowTheBedIsAnError) {
     build_water_regions(s.config, s.bed, 0.01);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fluid[0]: the water region is empty"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("fluid[0]: the water region is empty"), std::string::npos)
         << e.what();
   }
 }

@@ -63,6 +63,9 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     bed_roughness_ = roughness_from_manning(c.physics.manning_n, c.physics.g);
   else if (c.physics.friction == "nikuradse")
     bed_roughness_ = c.physics.roughness_ks;
+  relaxation_ = c.ppe.relaxation == "interior" ? Relaxation::interior
+                : c.ppe.relaxation == "both"   ? Relaxation::both
+                                               : Relaxation::compression;
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
 
   if (options_.restart) {
@@ -274,18 +277,9 @@ void Solver::solve_pressure(double dt) {
   auto& pa = state_.particles;
   {
     auto t = timers_.scope("ppe_assembly");
-    const PpeInputs in{pa.kind,
-                       state_.free_surface,
-                       surface_pressure_,
-                       divergence_,
-                       density_,
-                       reference_density_,
-                       constants_.rho,
-                       config_.ppe.alpha,
-                       dt,
-                       config_.ppe.relaxation == "compression" ? 0
-                       : config_.ppe.relaxation == "interior"  ? 1
-                                                               : 2};
+    const PpeInputs in{pa.kind,  state_.free_surface, surface_pressure_, divergence_,
+                       density_, reference_density_,  constants_.rho,    config_.ppe.alpha,
+                       dt,       relaxation_};
     std::span<const double> laplacian = transformed_.laplacian_ij();
     if (config_.ppe.laplacian == "morris") {
       morris_.compute(neighbours_, volume_);

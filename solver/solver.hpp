@@ -80,6 +80,7 @@ class Solver {
   FreeSurface surface_;
   WallExtrapolation wall_extrapolation_;
   PpeSolver ppe_solver_;
+  Relaxation relaxation_ = Relaxation::compression;  // ppe.relaxation, parsed once
   ClosedDomainPpe closed_ppe_;
   SparseMatrix ppe_matrix_;
   Eigen::VectorXd ppe_rhs_, ppe_solution_;

@@ -4,6 +4,23 @@
 
 namespace bfsph::solver {
 
+namespace {
+
+// 1 − C_i/C_i⁰ where the relaxation acts, else 0. By default only compression is relaxed: near
+// the free surface C_i < C0 because the support is cut, not because the fluid expanded, and
+// relaxing that deficit would pull the surface down.
+double relaxed_deficit(const operators::NeighbourList& nl, const PpeInputs& in, std::size_t i) {
+  const double deficit = 1 - in.number_density[i] / in.reference_density[i];
+  if (deficit <= 0 || in.relaxation == Relaxation::both) return deficit;
+  if (in.relaxation == Relaxation::compression) return 0;
+  const auto nb = nl.neighbours();
+  for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
+    if (in.free_surface[static_cast<std::size_t>(nb[k])]) return 0;
+  return deficit;
+}
+
+}  // namespace
+
 void assemble_ppe(const operators::NeighbourList& nl, std::span<const double> laplacian_ij,
                   const WallExtrapolation& walls, const PpeInputs& in, SparseMatrix& a,
                   Eigen::VectorXd& rhs) {
@@ -59,19 +76,11 @@ void assemble_ppe(const operators::NeighbourList& nl, std::span<const double> la
       values[row + f] = val;
     }
     const auto r = static_cast<Eigen::Index>(i);
-    double deficit = 1 - in.number_density[i] / in.reference_density[i];
-    if (deficit > 0 && in.relax_expansion == 1)
-      for (std::size_t k = nl.begin(i); k < nl.end(i) && deficit > 0; ++k)
-        if (in.free_surface[static_cast<std::size_t>(nb[k])]) deficit = 0;
-    if (in.relax_expansion == 0) deficit = std::min(0.0, deficit);
     if (fluid && dirichlet)
       rhs[r] = in.surface_pressure[i];
     else if (fluid)
-      // By default only compression is relaxed: near the free surface C_i < C0 because the support
-      // is cut, not because the fluid expanded, and relaxing that deficit would pull the surface
-      // down.
-      rhs[r] = scale *
-               (in.rho / in.dt * in.divergence[i] + in.alpha * in.rho * deficit / (in.dt * in.dt));
+      rhs[r] = scale * (in.rho / in.dt * in.divergence[i] +
+                        in.alpha * in.rho * relaxed_deficit(nl, in, i) / (in.dt * in.dt));
     else
       rhs[r] = 0.0;
   }

@@ -14,6 +14,10 @@ namespace bfsph::solver {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
+// Where α(ρ0 − ρ*)/Δt² acts (`ppe.relaxation`): on compression only, also on expansion where no
+// surface particle is in the support, or on both everywhere.
+enum class Relaxation { compression, interior, both };
+
 struct PpeInputs {
   std::span<const std::int32_t> kind;
   std::span<const std::int32_t> free_surface;
@@ -22,8 +26,7 @@ struct PpeInputs {
   std::span<const double> number_density;     // C_i
   std::span<const double> reference_density;  // C_i⁰: what C_i reads at rest
   double rho = 1000, alpha = 0, dt = 0;
-  // Expansion is relaxed too: 0 never, 1 where no surface particle is in the support, 2 always.
-  int relax_expansion = 0;
+  Relaxation relaxation = Relaxation::compression;
 };
 
 // Fills the matrix (rows sorted by column, the neighbour pattern plus the diagonal) and the

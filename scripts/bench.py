@@ -563,6 +563,12 @@ def g3(x) -> str:
     return f"{x:.3g}"
 
 
+def table_symbol(row: dict) -> str:
+    """A profiled symbol for a markdown table cell: pipes escaped, at most 140 characters."""
+    sym = row["symbol"].replace("|", "\\|")
+    return sym[:137] + "..." if len(sym) > 140 else sym
+
+
 def markdown(report: dict) -> str:
     mi, gi, p = report["machine"], report["git"], str(report["threads_all"])
     L = []
@@ -689,20 +695,14 @@ def markdown(report: dict) -> str:
             L.append("| self % | library | symbol |")
             L.append("|---|---|---|")
             for row in pr["top"]:
-                sym = row["symbol"].replace("|", "\\|")
-                if len(sym) > 140:
-                    sym = sym[:137] + "..."
-                L.append(f"| {row['percent']:.1f} | {row['dso']} | `{sym}` |")
+                L.append(f"| {row['percent']:.1f} | {row['dso']} | `{table_symbol(row)}` |")
             if pr.get("inclusive"):
                 L.append("\nInclusive share (the function and everything it calls; the solver's and "
                          "Eigen's functions and the page-fault handler), from the same samples:\n")
                 L.append("| inclusive % | self % | function |")
                 L.append("|---|---|---|")
                 for row in pr["inclusive"]:
-                    sym = row["symbol"].replace("|", "\\|")
-                    if len(sym) > 140:
-                        sym = sym[:137] + "..."
-                    L.append(f"| {row['children']:.1f} | {row['self']:.1f} | `{sym}` |")
+                    L.append(f"| {row['children']:.1f} | {row['self']:.1f} | `{table_symbol(row)}` |")
     return "\n".join(L) + "\n"
 
 

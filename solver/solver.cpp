@@ -12,6 +12,7 @@
 
 #include "bfsph/error.hpp"
 #include "io/signals.hpp"
+#include "scheme/bed_contact.hpp"
 #include "scheme/bed_friction.hpp"
 #include "scheme/blow_up_guard.hpp"
 #include "scheme/corrector.hpp"
@@ -224,6 +225,7 @@ void Solver::detect_surface() {
   }
   detect_free_surface(neighbours_, colour_volume_, pa.kind, bed_.dh, config_.free_surface.threshold,
                       config_.free_surface.certain_threshold,
+                      config_.free_surface.gradient_threshold, config_.free_surface.open_sector,
                       config_.free_surface.detection == "number_density"
                           ? std::span<const double>(density_)
                           : std::span<const double>(),
@@ -319,12 +321,22 @@ void Solver::solve_pressure(double dt) {
   // p = q − ρgy < 0 is what keeps the hydrostatic gradient exact there (clipping them moved still
   // water at 0.37 √(gH)).
   // A closed box has no absolute pressure level (its mean is fixed at zero), so nothing to clip.
-  if (config_.ppe.clip_negative_pressure && config_.free_surface.detection != "none")
+  if (config_.ppe.clip_negative_pressure && config_.free_surface.detection != "none") {
+    std::size_t clipped = 0;
     for (std::size_t i = 0; i < pa.size(); ++i)
       if (pa.kind[i] == 0 && pa.p[i] < 0) {
         pa.p[i] = 0;
         ppe_solution_[static_cast<Eigen::Index>(i)] = rho_g * bed_.y[i];
+        ++clipped;
       }
+    // Walls follow the clipped fluid, or the corrector sees a jump the solve never had.
+    if (clipped > 0) {
+      const std::span<double> q(ppe_solution_.data(), pa.size());
+      extrapolate_to_walls(neighbours_, pa.kind, wall_extrapolation_, q);
+      for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa.kind[i] != 0) pa.p[i] = q[i] - rho_g * bed_.y[i];
+    }
+  }
 }
 
 void Solver::correct(double dt) {
@@ -333,14 +345,18 @@ void Solver::correct(double dt) {
   const std::span<const double> q(ppe_solution_.data(), pa.size());
   const CorrectorInputs in{pa.kind,
                            geometry_.gradient().fallback(),
+                           state_.free_surface,
                            q,
                            pa.p,
                            u_star_,
                            v_star_,
                            constants_.rho,
                            constants_.g,
-                           dt};
+                           dt,
+                           config_.ppe.limit_extrema};
   correct_velocity(transformed_, in, dpdx_, dpdy_, scratch_a_, scratch_b_, pa.u, pa.v);
+  bed_contacts_ +=
+      bed_contact(pa.kind, state_.free_surface, pa.zeta, bed_.dh, 0.5 * constants_.dx, pa.u, pa.v);
 }
 
 void Solver::shift_and_move(double dt) {
@@ -428,12 +444,37 @@ void Solver::finish(const std::string& status) {
      << " s wall, " << std::scientific << std::setprecision(3)
      << static_cast<double>(state_.particles.size()) * steps_this_run_ /
             std::max(1e-9, summary.wall_seconds)
-     << " particle-steps/s); wall corrections " << wall_corrections_;
+     << " particle-steps/s); wall corrections " << wall_corrections_ << ", bed contacts "
+     << bed_contacts_;
   log_.line(os.str());
   if (!options_.quiet) {
     std::cerr << "bfsph-solve: " << os.str() << "\n";
     timers_.report(std::cerr);
   }
+}
+
+// What the particle saw in its last step, for the post-mortem in solve.log: its neighbours'
+// offsets, kinds, pressures, q, predicted velocities and divergence, in the order the operators
+// used them.
+void Solver::log_neighbourhood(std::size_t i) {
+  const auto& pa = state_.particles;
+  if (neighbours_.particle_count() != pa.size() ||
+      ppe_solution_.size() != static_cast<Eigen::Index>(pa.size()))
+    return;
+  const auto nb = neighbours_.neighbours();
+  const auto row = [&](std::size_t j, double dxi, double dzeta) {
+    std::ostringstream os;
+    os << "  id " << pa.id[j] << " kind " << pa.kind[j] << " surface " << state_.free_surface[j]
+       << " dxi " << dxi << " dzeta " << dzeta << " p " << pa.p[j] << " q "
+       << ppe_solution_[static_cast<Eigen::Index>(j)] << " u* " << u_star_[j] << " v* "
+       << v_star_[j] << " div " << divergence_[j] << " fallback "
+       << int(geometry_.gradient().fallback()[j]);
+    log_.line(os.str());
+  };
+  log_.line("neighbourhood of the failing particle (offsets x_j - x_i in the last step):");
+  row(i, 0, 0);
+  for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k)
+    row(static_cast<std::size_t>(nb[k]), neighbours_.xi_ij()[k], neighbours_.zeta_ij()[k]);
 }
 
 void Solver::fail(const std::string& cause, std::int64_t particle) {
@@ -445,6 +486,7 @@ void Solver::fail(const std::string& cause, std::int64_t particle) {
     os << " (particle id " << pa.id[i] << " at xi = " << pa.xi[i] << ", zeta = " << pa.zeta[i]
        << ", u = " << pa.u[i] << ", v = " << pa.v[i] << ", p = " << pa.p[i] << ")";
   }
+  if (particle >= 0) log_neighbourhood(static_cast<std::size_t>(particle));
   try {
     finish("failed: " + os.str());
   } catch (...) {

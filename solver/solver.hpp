@@ -64,6 +64,7 @@ class Solver {
   void finish(const std::string& status);
   bool finished_ = false;  // finish() was called: run.h5 holds this run's status
   [[noreturn]] void fail(const std::string& cause, std::int64_t particle);
+  void log_neighbourhood(std::size_t i);
 
   const CaseConfig config_;
   const CaseData case_data_;
@@ -95,6 +96,7 @@ class Solver {
       shift_zeta_, scratch_a_, scratch_b_, scratch_c_, scratch_d_;
   PpeSolveStats last_ppe_;
   std::size_t wall_corrections_ = 0;
+  std::size_t bed_contacts_ = 0;
 
   PhaseTimers timers_;
   Progress progress_;

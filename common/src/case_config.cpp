@@ -150,6 +150,10 @@ const ParameterTable<PpeConfig>& ppe_table() {
           .boolean("clip_negative_pressure", &PpeConfig::clip_negative_pressure, true,
                    "set fluid p < 0 to 0 after each solve (MPS practice, Koshizuka & Oka 1996): "
                    "no tension pulls splashes apart; ignored in a closed domain")
+          .boolean("limit_extrema", &PpeConfig::limit_extrema, true,
+                   "corrector: a particle whose q exceeds (or undercuts) all its fluid "
+                   "neighbours' takes its pressure gradient about the nearest of their bounds, so "
+                   "its own pressure spike cannot push it into them")
           .real("ilut_drop_tolerance", &PpeConfig::ilut_drop_tolerance, 1e-4, 0.0, 1.0,
                 "bicgstab_ilut: entries below this times the row norm are "
                 "dropped from the incomplete factors")
@@ -171,7 +175,17 @@ const ParameterTable<FreeSurfaceConfig>& free_surface_table() {
                 "C/C0 below half of it; confirmed by an empty scan region along the normal "
                 "(Marrone et al. 2010)")
           .real("certain_threshold", &FreeSurfaceConfig::certain_threshold, 1.45, 0.0, 2.0,
-                "below this divergence of position a particle is on the surface unconfirmed");
+                "below this divergence of position a particle is on the surface unconfirmed")
+          // ∇·r counts neighbours, so a layer crushed onto the bed (12 particles in a row, walls
+          // below, nothing above: ∇·r = 2.1) looked interior and got a non-elliptic SPH(2) row
+          // (CADAM bore, dx = 0.04, q = -7.7e7 Pa). One-sidedness does not depend on crowding.
+          .real("gradient_threshold", &FreeSurfaceConfig::gradient_threshold, 0.3, 0.0, 10.0,
+                "candidates also: |grad C| h above this (0.63 at a flat surface, 0.12 one row "
+                "below it, 0 inside), confirmed by the scan region; 0 switches it off")
+          .real("open_sector", &FreeSurfaceConfig::open_sector, 90.0, 0.0, 360.0,
+                "degrees: a candidate whose support has an empty sector this wide is on the "
+                "surface even if the scan region along its normal is occupied (45 on a lattice "
+                "inside, 180 at a flat surface); 0 switches it off");
   return t;
 }
 

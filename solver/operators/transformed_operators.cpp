@@ -64,6 +64,34 @@ void TransformedOperators::gradient(std::span<const double> phi, std::span<doubl
   apply_stencil(*nl_, gradient_y_view_, phi, dphi_dy);
 }
 
+void TransformedOperators::gradient_about(std::span<const double> phi,
+                                          std::span<const double> centre, std::span<double> dphi_dx,
+                                          std::span<double> dphi_dy) const {
+  const NeighbourList& nl = neighbours();
+  const std::size_t n = nl.particle_count();
+  if (phi.size() != n || centre.size() != n || dphi_dx.size() != n || dphi_dy.size() != n)
+    throw std::invalid_argument("TransformedOperators::gradient_about: size mismatch");
+  const auto offsets = nl.offsets();
+  const auto neighbours = nl.neighbours();
+  const auto ni = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i) {
+    double gx = 0.0, gy = 0.0;
+    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const double d = phi[neighbours[k]] - centre[i];
+      gx += gradient_x_view_[k] * d;
+      gy += gradient_y_view_[k] * d;
+    }
+    dphi_dx[i] = gx;
+    dphi_dy[i] = gy;
+  }
+}
+
+const NeighbourList& TransformedOperators::neighbours() const {
+  if (nl_ == nullptr) throw std::logic_error("TransformedOperators used before update");
+  return *nl_;
+}
+
 void TransformedOperators::divergence(std::span<const double> u, std::span<const double> v,
                                       std::span<double> div) const {
   if (nl_ == nullptr) throw std::logic_error("TransformedOperators used before update");

@@ -33,6 +33,11 @@ class TransformedOperators {
 
   void gradient(std::span<const double> phi, std::span<double> dphi_dx,
                 std::span<double> dphi_dy) const;
+  // Σ_j a_ij (φ_j − φ̂_i): the gradient with the centre value φ̂_i in place of φ_i (the same as
+  // gradient() when φ̂ = φ, since the weights reproduce constants).
+  void gradient_about(std::span<const double> phi, std::span<const double> centre,
+                      std::span<double> dphi_dx, std::span<double> dphi_dy) const;
+  const NeighbourList& neighbours() const;
   // Scratch-free: applies the x-weights to u and the y-weights to v and adds.
   void divergence(std::span<const double> u, std::span<const double> v,
                   std::span<double> div) const;

@@ -11,6 +11,7 @@ add_library(bfsph_solver STATIC
   solve_ppe.cpp
   closed_domain_ppe.cpp
   corrector.cpp
+  bed_contact.cpp
   particle_shifting.cpp
   particle_motion.cpp
   time_step_size.cpp

@@ -1,11 +1,42 @@
 #include "scheme/corrector.hpp"
 
+#include <algorithm>
+
 namespace bfsph::solver {
+
+void extremum_centre(const operators::NeighbourList& nl, std::span<const std::int32_t> kind,
+                     std::span<const std::int32_t> free_surface, std::span<const double> q,
+                     std::span<double> centre) {
+  const auto nb = nl.neighbours();
+  const auto n = static_cast<std::int64_t>(nl.particle_count());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    centre[i] = q[i];
+    if (kind[i] != 0 || free_surface[i]) continue;
+    double lo = q[i], hi = q[i];
+    bool any = false;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const auto j = static_cast<std::size_t>(nb[k]);
+      if (kind[j] != 0) continue;
+      lo = any ? std::min(lo, q[j]) : q[j];
+      hi = any ? std::max(hi, q[j]) : q[j];
+      any = true;
+    }
+    centre[i] = any ? std::clamp(q[i], std::min(lo, hi), std::max(lo, hi)) : q[i];
+  }
+}
 
 void correct_velocity(const operators::TransformedOperators& ops, const CorrectorInputs& in,
                       std::span<double> dqdx, std::span<double> dqdy, std::span<double> dpdx,
                       std::span<double> dpdy, std::span<double> u, std::span<double> v) {
-  ops.gradient(in.q, dqdx, dqdy);
+  if (in.limit_extrema) {
+    // dpdx holds q̂ for a moment: the gradient about it goes to dqdx, dqdy.
+    extremum_centre(ops.neighbours(), in.kind, in.free_surface, in.q, dpdx);
+    ops.gradient_about(in.q, dpdx, dqdx, dqdy);
+  } else {
+    ops.gradient(in.q, dqdx, dqdy);
+  }
   ops.gradient(in.p, dpdx, dpdy);
   const double factor = in.dt / in.rho;
 #pragma omp parallel for schedule(static)

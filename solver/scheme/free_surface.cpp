@@ -2,13 +2,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace bfsph::solver {
 
+namespace {
+
+// The widest empty sector (radians) around particle i among neighbours that count in the colour
+// function, over its whole support.
+double largest_gap(const operators::NeighbourList& nl, std::span<const double> volume,
+                   std::size_t i, std::vector<double>& angles) {
+  const auto nb = nl.neighbours();
+  angles.clear();
+  for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
+    if (volume[static_cast<std::size_t>(nb[k])] > 0 && nl.distance_ij()[k] > 0)
+      angles.push_back(std::atan2(nl.zeta_ij()[k], nl.xi_ij()[k]));
+  if (angles.empty()) return 2 * M_PI;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * M_PI - angles.back();
+  for (std::size_t a = 1; a < angles.size(); ++a) gap = std::max(gap, angles[a] - angles[a - 1]);
+  return gap;
+}
+
+}  // namespace
+
 void detect_free_surface(const operators::NeighbourList& nl, std::span<const double> volume,
                          std::span<const std::int32_t> kind, std::span<const double> dh,
-                         double threshold, double certain_threshold,
-                         std::span<const double> density, double c0, FreeSurface& out) {
+                         double threshold, double certain_threshold, double gradient_threshold,
+                         double open_sector_degrees, std::span<const double> density, double c0,
+                         FreeSurface& out) {
   const auto n = nl.particle_count();
   out.position_divergence.assign(n, 0.0);
   out.normal_x.assign(n, 0.0);
@@ -44,7 +66,8 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
       out.normal_zeta[i] = -c_zeta / norm_c;
     }
     const double measure = density.empty() ? div : 2 * density[i] / c0;
-    if (measure < threshold) out.flag[i] = 1;
+    const bool one_sided = gradient_threshold > 0 && norm_c * nl.kernel().h > gradient_threshold;
+    if (measure < threshold || one_sided) out.flag[i] = 1;
   }
   // A low ∇·r alone also flags interior particles of a disordered region, and a Dirichlet value
   // inside the fluid punches a hole in the pressure field. Candidates are confirmed by the scan
@@ -55,7 +78,9 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
   const double certain = certain_threshold;
   out.candidate.assign(out.flag.begin(), out.flag.end());
   const double shield = h;  // 1.5 dx for the default h = 1.5 dx
-#pragma omp parallel for schedule(static) reduction(+ : count)
+  const double open_sector = open_sector_degrees * M_PI / 180;
+  std::vector<double> sectors;
+#pragma omp parallel for schedule(static) reduction(+ : count) firstprivate(sectors)
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.flag[i]) continue;
     const double nx = out.normal_xi[i], nz = out.normal_zeta[i];
@@ -77,6 +102,12 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
           blocked = std::abs(across) + std::abs(along - h) < h;
       }
     }
+    // The umbrella looks along one direction only. A particle at the back of a clump in a thin,
+    // torn bore layer had a neighbour in its umbrella and a void behind it; as an interior
+    // particle it took up the clump's compression, and the one-sided gradient of that pressure
+    // drove it further into the clump (CADAM, dx = 0.04, t = 1.78 s: 4.5 → 6.5 m/s). An empty
+    // sector anywhere in the support marks the surface as well.
+    if (blocked && open_sector > 0) blocked = largest_gap(nl, volume, i, sectors) < open_sector;
     out.flag[i] = blocked ? 0 : 1;
     count += blocked ? 0 : 1;
   }

@@ -21,14 +21,17 @@ struct FreeSurface {
   std::size_t count = 0;
 };
 
-// Fluid particles only (fixed particles never are): a candidate where ∇·r < threshold, confirmed
-// by an empty scan region along its normal unless ∇·r < certain_threshold. The volume is the
+// Fluid particles only (fixed particles never are): a candidate where ∇·r < threshold or where
+// the neighbourhood is one-sided, |∇C| h > gradient_threshold (0: off), confirmed by an empty scan
+// region along its normal or an empty sector of its support wider than open_sector_degrees (0:
+// off), unless ∇·r < certain_threshold. The volume is the
 // colour volume (side-wall particles above the water count as air). With a non-empty `density`
 // (number density C_i), the measure is 2 C_i / c0 instead of ∇·r, on the same scale.
 void detect_free_surface(const operators::NeighbourList& nl, std::span<const double> volume,
                          std::span<const std::int32_t> kind, std::span<const double> dh,
-                         double threshold, double certain_threshold,
-                         std::span<const double> density, double c0, FreeSurface& out);
+                         double threshold, double certain_threshold, double gradient_threshold,
+                         double open_sector_degrees, std::span<const double> density, double c0,
+                         FreeSurface& out);
 
 // A closed domain (free_surface.detection = "none"): every array sized for n particles, no flag,
 // no normal — so the PPE has no Dirichlet row and shifting acts in full everywhere.

@@ -44,6 +44,20 @@ void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std:
   }
 }
 
+void extrapolate_to_walls(const operators::NeighbourList& nl, std::span<const std::int32_t> kind,
+                          const WallExtrapolation& weights, std::span<double> q) {
+  const auto n = nl.particle_count();
+  const auto nb = nl.neighbours();
+  // Fixed particles read only fluid values, so updating them in place is order-independent.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] == 0 || !weights.has_fluid[i]) continue;
+    double sum = 0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) sum += weights.weight_ij[k] * q[nb[k]];
+    q[i] = sum;
+  }
+}
+
 void wall_velocity(const operators::NeighbourList& nl, const WallExtrapolation& weights,
                    std::span<const WallSide> side, std::span<const double> dh, bool no_slip,
                    std::span<double> u, std::span<double> v, double lid_velocity) {

@@ -31,6 +31,13 @@ struct WallExtrapolation {
 void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std::int32_t> kind,
                         WallExtrapolation& out);
 
+// q_w = Σ_j w_wj q_j at every fixed particle with fluid neighbours (the PPE's wall rows, ∂q/∂n =
+// 0), for when the fluid values changed after the solve: clipping a fluid pressure while its walls
+// kept the solve's values gave a wall–fluid jump of 7.7e7 Pa and a 521 m/s kick (CADAM bore, dx =
+// 0.04).
+void extrapolate_to_walls(const operators::NeighbourList& nl, std::span<const std::int32_t> kind,
+                          const WallExtrapolation& weights, std::span<double> q);
+
 // Shepard-weighted fluid velocity at each fixed particle, mirrored so the wall velocity is zero:
 // free slip reverses the normal component (physical bed normal, or ±x at side walls), no slip
 // reverses both. Used by the viscous term and, on u*, by the divergence in the PPE source.

@@ -59,6 +59,7 @@ struct PpeConfig {
   int max_iterations = 1000;
   std::string relaxation;  // compression | interior | both
   bool clip_negative_pressure = true;
+  bool limit_extrema = true;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 8;
 };
@@ -67,6 +68,8 @@ struct FreeSurfaceConfig {
   std::string detection;  // divergence | number_density | none
   double threshold = 1.75;
   double certain_threshold = 1.45;
+  double gradient_threshold = 0.3;
+  double open_sector = 90;  // degrees
 };
 
 struct ShiftingConfig {

@@ -2,12 +2,14 @@
 bfsph_add_test(test_solver_scheme
   test_time_step_size.cpp
   test_bed_friction.cpp
+  test_bed_contact.cpp
   test_number_density.cpp
   test_wall_boundary.cpp
   test_assemble_ppe.cpp
   test_free_surface.cpp
   test_solve_ppe.cpp
   test_closed_domain_ppe.cpp
+  test_corrector.cpp
 )
 target_link_libraries(test_solver_scheme PRIVATE bfsph_solver)
 target_include_directories(test_solver_scheme PRIVATE

@@ -16,11 +16,13 @@ struct Block {
   test::SchemeLayout s;
   operators::NeighbourList nl;
   FreeSurface fs;
-  Block(double slope, double threshold = 1.75, double certain = 1.45)
+  Block(double slope, double threshold = 1.75, double certain = 1.45, double gradient = 0.3,
+        double sector = 90)
       : s(test::make_scheme_layout(0.02, 20, 8, 8)), nl(operators::Kernel::from_spacing(0.02)) {
     nl.build(s.xi, s.zeta);
     const std::vector<double> dh(s.size(), slope);
-    detect_free_surface(nl, s.volume, s.kind, dh, threshold, certain, {}, 1.0, fs);
+    detect_free_surface(nl, s.volume, s.kind, dh, threshold, certain, gradient, sector, {}, 1.0,
+                        fs);
   }
 };
 
@@ -48,7 +50,7 @@ TEST(FreeSurface, TopRowIsFlaggedAndTheInteriorIsNot) {
 }
 
 TEST(FreeSurface, ThresholdMovesTheSurfaceLayer) {
-  const Block none(0.0, 0.0, 0.0), all(0.0, 10.0, 10.0);
+  const Block none(0.0, 0.0, 0.0, 0.0), all(0.0, 10.0, 10.0);
   EXPECT_EQ(none.fs.count, 0u);
   EXPECT_EQ(all.fs.count, all.s.nx * all.s.nz);
 }
@@ -89,6 +91,64 @@ TEST(FreeSurface, OverASlopingBedTheNormalIsThatOfTheSurfaceParallelToTheBed) {
     EXPECT_NEAR(b.fs.normal_xi[i], 0.0, 1e-12) << a;
     EXPECT_NEAR(b.fs.normal_zeta[i], 1.0, 1e-12) << a;
   }
+}
+
+// The CADAM bore's failure, rebuilt: a single fluid row crushed onto the bed (spacing 0.4 dx at
+// ζ = 0.3 dx, walls below, nothing above). ∇·r counts the crowd (> 2: "interior"); the one-sided
+// colour gradient makes every particle of the row a candidate, and the empty umbrella confirms it.
+TEST(FreeSurface, ARowCrushedOntoTheBedIsSurface) {
+  const double dx = 0.02;
+  auto s = test::make_scheme_layout(dx, 20, 1, 4);
+  std::vector<std::size_t> row;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == 0) {
+      s.xi[i] = 0.3 * dx + 0.4 * dx * static_cast<double>(row.size());
+      s.zeta[i] = 0.3 * dx;
+      row.push_back(i);
+    }
+  operators::NeighbourList nl(operators::Kernel::from_spacing(dx));
+  nl.build(s.xi, s.zeta);
+  const std::vector<double> dh(s.size(), 0.0);
+  FreeSurface counted, one_sided;
+  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 1.45, 0.0, 0.0, {}, 1.0, counted);
+  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 1.45, 0.3, 0.0, {}, 1.0, one_sided);
+  const auto mid = row[row.size() / 2];
+  EXPECT_GT(counted.position_divergence[mid], 1.75);
+  EXPECT_EQ(counted.flag[mid], 0);
+  // (Within 3 dx of the left wall its particles above the row fill the umbrella: a corner.)
+  for (const auto i : row)
+    if (s.xi[i] > 3 * dx) {
+      EXPECT_EQ(one_sided.flag[i], 1) << i;
+    }
+  EXPECT_NEAR(one_sided.normal_zeta[mid], 1.0, 1e-5);
+}
+
+// The back of a clump in a torn layer: a vertical face of fluid with air to its left and one
+// stray particle up and to the left, inside the face particle's scan region. The umbrella is
+// occupied; the 120° empty sector below the stray particle still marks the face.
+TEST(FreeSurface, AnEmptySectorMarksTheSurfaceWhereTheUmbrellaIsOccupied) {
+  const double dx = 0.02;
+  auto s = test::make_scheme_layout(dx, 24, 8, 10);
+  for (std::size_t a = 0; a < 8; ++a)  // columns left of the face are air
+    for (std::size_t b = 0; b < s.nz; ++b) s.volume[s.fluid(a, b)] = 0;
+  const auto face = s.fluid(8, 4);
+  const double h = operators::Kernel::from_spacing(dx).h, angle = 150 * M_PI / 180;
+  s.xi.push_back(s.xi[face] + 0.9 * h * std::cos(angle));
+  s.zeta.push_back(s.zeta[face] + 0.9 * h * std::sin(angle));
+  s.volume.push_back(dx * dx);
+  s.kind.push_back(0);
+  operators::NeighbourList nl(operators::Kernel::from_spacing(dx));
+  nl.build(s.xi, s.zeta);
+  const std::vector<double> dh(s.size(), 0.0);
+  FreeSurface umbrella_only, with_sector;
+  // Certain threshold 0: every candidate needs confirmation (the bore's particle had ∇·r > 1.45).
+  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 0.0, 0.3, 0.0, {}, 1.0, umbrella_only);
+  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 0.0, 0.3, 90.0, {}, 1.0, with_sector);
+  EXPECT_EQ(umbrella_only.candidate[face], 1);
+  EXPECT_EQ(umbrella_only.flag[face], 0);
+  EXPECT_EQ(with_sector.flag[face], 1);
+  // One column in, the face's own particles fill every sector: still interior.
+  EXPECT_EQ(with_sector.flag[s.fluid(10, 4)], 0);
 }
 
 TEST(FreeSurface, SurfaceDepthIsHalfTheCell) {

@@ -100,6 +100,32 @@ TEST(WallBoundary, PressureWeightsSumToOnePerWallParticleWithFluidNeighbours) {
   EXPECT_GT(without, 0u);
 }
 
+// After a change of fluid q (the clip of negative pressure), every wall with fluid neighbours takes
+// their Shepard average again: q ≡ 7 in the fluid gives 7 there, walls out of reach keep theirs,
+// and the fluid values are not touched.
+TEST(WallBoundary, ExtrapolateToWallsRestoresTheNeumannRows) {
+  const auto s = test::make_scheme_layout(0.05, 10, 6, 12);
+  operators::NeighbourList nl(Kernel::from_spacing(s.dx));
+  nl.build(s.xi, s.zeta);
+  WallExtrapolation rows;
+  wall_extrapolation(nl, s.kind, rows);
+  std::vector<double> q(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) q[i] = s.kind[i] == 0 ? 7.0 : -1e7;
+  extrapolate_to_walls(nl, s.kind, rows, q);
+  std::size_t updated = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] == 0) {
+      EXPECT_EQ(q[i], 7.0) << i;
+    } else if (rows.has_fluid[i]) {
+      EXPECT_NEAR(q[i], 7.0, 1e-12) << i;
+      ++updated;
+    } else {
+      EXPECT_EQ(q[i], -1e7) << i;
+    }
+  }
+  EXPECT_GT(updated, 0u);
+}
+
 TEST(WallBoundary, WallVelocityMirrorsTheFluid) {
   const auto s = test::make_scheme_layout(0.05, 10, 6, 12);
   operators::NeighbourList nl(Kernel::from_spacing(s.dx));

@@ -2,6 +2,9 @@
 // still water stays at rest, a dam break moves, a restart continues bit for bit, every blow-up
 // cause is named, bad inputs fail cleanly, and SIGTERM leaves a checkpoint to restart from.
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -360,6 +363,16 @@ TEST(SolveCommand, ParticleLeavingTheDomainIsNamed) {
   EXPECT_NE(r.output.find("particle id " + std::to_string(id) + " "), std::string::npos)
       << "expected particle id " << id << " in:\n"
       << r.output;
+  // solve.log keeps what the particle saw: itself first, then its neighbours.
+  std::ifstream log(out / "solve.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const auto at = text.find("neighbourhood of the failing particle");
+  ASSERT_NE(at, std::string::npos) << text;
+  EXPECT_NE(text.find("id " + std::to_string(id) + " kind 0", at), std::string::npos) << text;
+  std::size_t rows = 0;
+  for (auto k = text.find(" kind ", at); k != std::string::npos; k = text.find(" kind ", k + 1))
+    ++rows;
+  EXPECT_GT(rows, 5u) << "its neighbours are not listed:\n" << text;
 }
 
 TEST(SolveCommand, CollapsingTimeStepIsNamed) {

@@ -1,0 +1,20 @@
+// u·n ≥ 0 within dx/2 of the bed for free-surface particles, n = (−h′, 1)/√(1 + h′²) (DESIGN.md
+// §2); the kinematic bed condition the PPE enforces for every other fluid particle (Fujioka et
+// al.).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace bfsph::solver {
+
+// A surface particle carries a Dirichlet pressure, so no PPE row holds it off the bed: in a thin
+// layer it kept whatever velocity it had into the bed and came to rest on the motion clamp, where
+// piles of such particles started the CADAM bore's blow-ups. Here the bed-normal velocity of a
+// surface particle closer than `contact` (dx/2, its half cell) that moves into the bed is removed
+// (an inelastic contact: the tangential velocity stays). Returns how many particles it touched.
+std::size_t bed_contact(std::span<const std::int32_t> kind, std::span<const std::int32_t> surface,
+                        std::span<const double> zeta, std::span<const double> dh, double contact,
+                        std::span<double> u, std::span<double> v);
+
+}  // namespace bfsph::solver

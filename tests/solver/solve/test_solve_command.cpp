@@ -2,9 +2,6 @@
 // still water stays at rest, a dam break moves, a restart continues bit for bit, every blow-up
 // cause is named, bad inputs fail cleanly, and SIGTERM leaves a checkpoint to restart from.
 #include <gtest/gtest.h>
-
-#include <fstream>
-#include <iterator>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,7 +12,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <thread>

@@ -279,15 +279,24 @@ void Solver::solve_pressure(double dt) {
   auto& pa = state_.particles;
   {
     auto t = timers_.scope("ppe_assembly");
-    const PpeInputs in{pa.kind,  state_.free_surface, surface_pressure_, divergence_,
-                       density_, reference_density_,  constants_.rho,    config_.ppe.alpha,
-                       dt,       relaxation_};
+    const PpeInputs in{pa.kind,
+                       state_.free_surface,
+                       surface_pressure_,
+                       divergence_,
+                       density_,
+                       reference_density_,
+                       constants_.rho,
+                       config_.ppe.alpha,
+                       dt,
+                       relaxation_,
+                       volume_};
     std::span<const double> laplacian = transformed_.laplacian_ij();
     if (config_.ppe.laplacian == "morris") {
       morris_.compute(neighbours_, volume_);
       laplacian = morris_.weight_ij();
     }
-    assemble_ppe(neighbours_, laplacian, wall_extrapolation_, in, ppe_matrix_, ppe_rhs_);
+    ppe_rows_replaced_ +=
+        assemble_ppe(neighbours_, laplacian, wall_extrapolation_, in, ppe_matrix_, ppe_rhs_);
   }
   auto t = timers_.scope("ppe_solve");
   // Warm start from the last pressure, as q; the state keeps p, so a restart starts the same way.
@@ -445,7 +454,7 @@ void Solver::finish(const std::string& status) {
      << static_cast<double>(state_.particles.size()) * steps_this_run_ /
             std::max(1e-9, summary.wall_seconds)
      << " particle-steps/s); wall corrections " << wall_corrections_ << ", bed contacts "
-     << bed_contacts_;
+     << bed_contacts_ << ", non-elliptic PPE rows given Morris weights " << ppe_rows_replaced_;
   log_.line(os.str());
   if (!options_.quiet) {
     std::cerr << "bfsph-solve: " << os.str() << "\n";

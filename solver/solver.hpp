@@ -97,6 +97,7 @@ class Solver {
   PpeSolveStats last_ppe_;
   std::size_t wall_corrections_ = 0;
   std::size_t bed_contacts_ = 0;
+  std::size_t ppe_rows_replaced_ = 0;
 
   PhaseTimers timers_;
   Progress progress_;

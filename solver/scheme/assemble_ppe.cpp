@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "operators/morris_laplacian.hpp"
+
 namespace bfsph::solver {
 
 namespace {
@@ -21,9 +23,9 @@ double relaxed_deficit(const operators::NeighbourList& nl, const PpeInputs& in, 
 
 }  // namespace
 
-void assemble_ppe(const operators::NeighbourList& nl, std::span<const double> laplacian_ij,
-                  const WallExtrapolation& walls, const PpeInputs& in, SparseMatrix& a,
-                  Eigen::VectorXd& rhs) {
+std::size_t assemble_ppe(const operators::NeighbourList& nl, std::span<const double> laplacian_ij,
+                         const WallExtrapolation& walls, const PpeInputs& in, SparseMatrix& a,
+                         Eigen::VectorXd& rhs) {
   const auto n = nl.particle_count();
   const auto nb = nl.neighbours();
   const auto lap = laplacian_ij;
@@ -35,7 +37,8 @@ void assemble_ppe(const operators::NeighbourList& nl, std::span<const double> la
   int* inner = a.innerIndexPtr();
   double* values = a.valuePtr();
   rhs.resize(static_cast<Eigen::Index>(n));
-#pragma omp parallel for schedule(static)
+  std::size_t replaced = 0;
+#pragma omp parallel for schedule(static) reduction(+ : replaced)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t row = nl.begin(i) + i;
     outer[i] = static_cast<int>(row);
@@ -55,6 +58,16 @@ void assemble_ppe(const operators::NeighbourList& nl, std::span<const double> la
         value = -walls.weight_ij[k];
       values[pos] = value;
       diagonal -= fluid ? value : 0.0;
+    }
+    if (fluid && !dirichlet && diagonal >= 0 && !in.volume.empty()) {
+      diagonal = 0;
+      for (std::size_t k = nl.begin(i), q = row; k < nl.end(i); ++k, ++q) {
+        values[q] = operators::morris_weight_ij(in.volume[static_cast<std::size_t>(nb[k])],
+                                                nl.xi_ij()[k], nl.zeta_ij()[k], nl.distance_ij()[k],
+                                                nl.dw_xi_ij()[k], nl.dw_zeta_ij()[k]);
+        diagonal -= values[q];
+      }
+      ++replaced;
     }
     inner[pos] = static_cast<int>(i);
     // Fluid rows are divided by their diagonal so that every row has a unit diagonal: the
@@ -84,6 +97,7 @@ void assemble_ppe(const operators::NeighbourList& nl, std::span<const double> la
     else
       rhs[r] = 0.0;
   }
+  return replaced;
 }
 
 }  // namespace bfsph::solver

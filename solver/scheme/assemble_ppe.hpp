@@ -27,12 +27,18 @@ struct PpeInputs {
   std::span<const double> reference_density;  // C_i⁰: what C_i reads at rest
   double rho = 1000, alpha = 0, dt = 0;
   Relaxation relaxation = Relaxation::compression;
+  // Particle volumes for the Morris fallback of non-elliptic rows; empty: no fallback.
+  std::span<const double> volume = {};
 };
 
 // Fills the matrix (rows sorted by column, the neighbour pattern plus the diagonal) and the
 // right-hand side. Rows are written in parallel straight into the compressed arrays.
-void assemble_ppe(const operators::NeighbourList& nl, std::span<const double> laplacian_ij,
-                  const WallExtrapolation& walls, const PpeInputs& in, SparseMatrix& a,
-                  Eigen::VectorXd& rhs);
+// A fluid row whose stencil sums to a diagonal ≥ 0 is not a Laplacian at all (SPH(2) on a torn
+// thin layer: 55 such rows in 2 s of the CADAM bore at dx = 0.04, diagonals up to +8e4 m⁻², each
+// a garbage q that kicked its neighbours); with in.volume given it takes the Morris weights,
+// which are positive for a monotone kernel. Returns how many rows did.
+std::size_t assemble_ppe(const operators::NeighbourList& nl, std::span<const double> laplacian_ij,
+                         const WallExtrapolation& walls, const PpeInputs& in, SparseMatrix& a,
+                         Eigen::VectorXd& rhs);
 
 }  // namespace bfsph::solver

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "operators/morris_laplacian.hpp"
 #include "operators/neighbour_list.hpp"
 #include "operators/sph2_geometry.hpp"
 #include "operators/transformed_operators.hpp"
@@ -190,6 +191,45 @@ TEST_P(AssemblePpe, OnlyCompressionIsRelaxed) {
 
 INSTANTIATE_TEST_SUITE_P(Beds, AssemblePpe, ::testing::Values(0.0, 0.3),
                          [](const auto& info) { return info.param == 0 ? "flat" : "sloping"; });
+
+}  // namespace
+}  // namespace bfsph::solver
+
+namespace bfsph::solver {
+namespace {
+
+// A row whose stencil is not a Laplacian (here: one interior row's weights negated, so its
+// diagonal is positive) takes the Morris weights when volumes are given, and only that row.
+TEST(AssemblePpeFallback, NonEllipticRowTakesTheMorrisWeights) {
+  const Assembled p(0.2, 0.0);
+  const auto i = p.s.fluid(5, 2);
+  std::vector<double> lap(p.ops.laplacian_ij().begin(), p.ops.laplacian_ij().end());
+  for (std::size_t k = p.nl.begin(i); k < p.nl.end(i); ++k) lap[k] = -lap[k];
+  const PpeInputs plain{p.s.kind,    p.surface, p.surface_q, p.divergence, p.density,
+                        p.reference, p.rho,     p.alpha,     p.dt};
+  PpeInputs with_volume = plain;
+  with_volume.volume = p.s.volume;
+  SparseMatrix a;
+  Eigen::VectorXd rhs;
+  EXPECT_EQ(assemble_ppe(p.nl, lap, p.walls, plain, a, rhs), 0u);
+  EXPECT_EQ(assemble_ppe(p.nl, p.ops.laplacian_ij(), p.walls, with_volume, a, rhs), 0u);
+  ASSERT_EQ(assemble_ppe(p.nl, lap, p.walls, with_volume, a, rhs), 1u);
+  double diagonal = 0;
+  std::vector<double> morris;
+  for (std::size_t k = p.nl.begin(i); k < p.nl.end(i); ++k) {
+    morris.push_back(operators::morris_weight_ij(p.s.volume[p.nl.neighbours()[k]], p.nl.xi_ij()[k],
+                                                 p.nl.zeta_ij()[k], p.nl.distance_ij()[k],
+                                                 p.nl.dw_xi_ij()[k], p.nl.dw_zeta_ij()[k]));
+    EXPECT_GT(morris.back(), 0.0);
+    diagonal -= morris.back();
+  }
+  const auto r = static_cast<Eigen::Index>(i);
+  for (std::size_t k = p.nl.begin(i), m = 0; k < p.nl.end(i); ++k, ++m)
+    EXPECT_NEAR(coefficient(a, r, p.nl.neighbours()[k]), morris[m] / diagonal, 1e-14) << k;
+  EXPECT_NEAR(coefficient(a, r, r), 1.0, 1e-14);
+  EXPECT_NEAR(rhs[r], p.rho / p.dt * p.divergence[i] / diagonal,
+              1e-12 * std::abs(p.rho / p.dt * p.divergence[i] / diagonal));
+}
 
 }  // namespace
 }  // namespace bfsph::solver

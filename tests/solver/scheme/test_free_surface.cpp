@@ -12,6 +12,16 @@
 namespace bfsph::solver {
 namespace {
 
+// Detection over a flat bed with the given thresholds (∇·r candidates below 1.75).
+FreeSurface detect(const test::SchemeLayout& s, double certain, double gradient, double sector) {
+  operators::NeighbourList nl(operators::Kernel::from_spacing(s.dx));
+  nl.build(s.xi, s.zeta);
+  const std::vector<double> dh(s.size(), 0.0);
+  FreeSurface fs;
+  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, certain, gradient, sector, {}, 1.0, fs);
+  return fs;
+}
+
 struct Block {
   test::SchemeLayout s;
   operators::NeighbourList nl;
@@ -106,12 +116,7 @@ TEST(FreeSurface, ARowCrushedOntoTheBedIsSurface) {
       s.zeta[i] = 0.3 * dx;
       row.push_back(i);
     }
-  operators::NeighbourList nl(operators::Kernel::from_spacing(dx));
-  nl.build(s.xi, s.zeta);
-  const std::vector<double> dh(s.size(), 0.0);
-  FreeSurface counted, one_sided;
-  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 1.45, 0.0, 0.0, {}, 1.0, counted);
-  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 1.45, 0.3, 0.0, {}, 1.0, one_sided);
+  const auto counted = detect(s, 1.45, 0.0, 0.0), one_sided = detect(s, 1.45, 0.3, 0.0);
   const auto mid = row[row.size() / 2];
   EXPECT_GT(counted.position_divergence[mid], 1.75);
   EXPECT_EQ(counted.flag[mid], 0);
@@ -137,13 +142,8 @@ TEST(FreeSurface, AnEmptySectorMarksTheSurfaceWhereTheUmbrellaIsOccupied) {
   s.zeta.push_back(s.zeta[face] + 0.9 * h * std::sin(angle));
   s.volume.push_back(dx * dx);
   s.kind.push_back(0);
-  operators::NeighbourList nl(operators::Kernel::from_spacing(dx));
-  nl.build(s.xi, s.zeta);
-  const std::vector<double> dh(s.size(), 0.0);
-  FreeSurface umbrella_only, with_sector;
   // Certain threshold 0: every candidate needs confirmation (the bore's particle had ∇·r > 1.45).
-  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 0.0, 0.3, 0.0, {}, 1.0, umbrella_only);
-  detect_free_surface(nl, s.volume, s.kind, dh, 1.75, 0.0, 0.3, 90.0, {}, 1.0, with_sector);
+  const auto umbrella_only = detect(s, 0.0, 0.3, 0.0), with_sector = detect(s, 0.0, 0.3, 90.0);
   EXPECT_EQ(umbrella_only.candidate[face], 1);
   EXPECT_EQ(umbrella_only.flag[face], 0);
   EXPECT_EQ(with_sector.flag[face], 1);

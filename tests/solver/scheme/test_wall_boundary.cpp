@@ -59,12 +59,22 @@ TEST(WallBoundary, ClassifyWallsOnASeededLayout) {
   EXPECT_EQ(count[WallSide::corner], 2u * layers * layers);
 }
 
-TEST(WallBoundary, PressureWeightsSumToOnePerWallParticleWithFluidNeighbours) {
-  const auto s = test::make_scheme_layout(0.05, 10, 6, 12);
-  operators::NeighbourList nl(Kernel::from_spacing(s.dx));
-  nl.build(s.xi, s.zeta);
+// A 10 × 6 block of fluid in a 12-row tank with its neighbour list and extrapolation weights.
+struct Tank {
+  test::SchemeLayout s = test::make_scheme_layout(0.05, 10, 6, 12);
+  operators::NeighbourList nl{Kernel::from_spacing(0.05)};
   WallExtrapolation rows;
-  wall_extrapolation(nl, s.kind, rows);
+  Tank() {
+    nl.build(s.xi, s.zeta);
+    wall_extrapolation(nl, s.kind, rows);
+  }
+};
+
+TEST(WallBoundary, PressureWeightsSumToOnePerWallParticleWithFluidNeighbours) {
+  const Tank t;
+  const auto& s = t.s;
+  const auto& nl = t.nl;
+  const auto& rows = t.rows;
   ASSERT_EQ(rows.weight_ij.size(), nl.pair_count());
   ASSERT_EQ(rows.has_fluid.size(), s.size());
   const auto nb = nl.neighbours();
@@ -104,14 +114,12 @@ TEST(WallBoundary, PressureWeightsSumToOnePerWallParticleWithFluidNeighbours) {
 // their Shepard average again: q ≡ 7 in the fluid gives 7 there, walls out of reach keep theirs,
 // and the fluid values are not touched.
 TEST(WallBoundary, ExtrapolateToWallsRestoresTheNeumannRows) {
-  const auto s = test::make_scheme_layout(0.05, 10, 6, 12);
-  operators::NeighbourList nl(Kernel::from_spacing(s.dx));
-  nl.build(s.xi, s.zeta);
-  WallExtrapolation rows;
-  wall_extrapolation(nl, s.kind, rows);
+  const Tank t;
+  const auto& s = t.s;
+  const auto& rows = t.rows;
   std::vector<double> q(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) q[i] = s.kind[i] == 0 ? 7.0 : -1e7;
-  extrapolate_to_walls(nl, s.kind, rows, q);
+  extrapolate_to_walls(t.nl, s.kind, rows, q);
   std::size_t updated = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] == 0) {

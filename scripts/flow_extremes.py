@@ -1,0 +1,24 @@
+#!/usr/bin/python3
+"""Per snapshot of a run: the fastest fluid particle (speed, where), how many exceed a speed, the
+largest pressure and the highest particle: the numbers behind the READMEs' "max speed",
+"splash" and "pressure spike" statements.
+Usage: flow_extremes.py OUT [every=1] [fast=6.0 m/s]
+  -> t, max |u| [m/s] at (xi, zeta), particles faster than `fast`, max p [Pa], max zeta [m]"""
+import glob, sys
+import h5py, numpy as np
+
+out = sys.argv[1]
+every = int(sys.argv[2]) if len(sys.argv) > 2 else 1
+fast = float(sys.argv[3]) if len(sys.argv) > 3 else 6.0
+files = sorted(glob.glob(out + "/snapshots/snap_*.h5"))
+if not files:
+    sys.exit(f"flow_extremes: no snapshots in {out}/snapshots")
+print("t_s max_speed_m_s at_xi_m at_zeta_m faster_than_%g max_p_Pa max_zeta_m" % fast)
+for f in files[::every] + ([files[-1]] if (len(files) - 1) % every else []):
+    with h5py.File(f, "r") as s:
+        u, v, p = s["u"][:], s["v"][:], s["p"][:]
+        xi, zeta = s["xi"][:], s["zeta"][:]
+        speed = np.hypot(u, v)
+        k = int(speed.argmax())
+        print(f"{s.attrs['time']:.3f} {speed[k]:.2f} {xi[k]:.3f} {zeta[k]:.3f} "
+              f"{int((speed > fast).sum())} {p.max():.0f} {zeta.max():.3f}")

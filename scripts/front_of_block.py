@@ -1,0 +1,21 @@
+#!/usr/bin/python3
+"""When the water that started in x < X0 first reaches x = X (e.g. the reservoir's water over a
+sill crest, with a pool already beyond it): per run, the first snapshot time at which a particle
+that started behind X0 lies at or beyond X, in the bed-following coordinate xi.
+Usage: front_of_block.py OUT X0 X"""
+import glob, sys
+import h5py, numpy as np
+
+out, x0, x = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+files = sorted(glob.glob(out + "/snapshots/snap_*.h5"))
+if not files:
+    sys.exit(f"front_of_block: no snapshots in {out}/snapshots")
+with h5py.File(files[0], "r") as s:
+    behind = set(s["id"][:][s["xi"][:] < x0].tolist())
+for f in files:
+    with h5py.File(f, "r") as s:
+        mask = np.isin(s["id"][:], list(behind))
+        if mask.any() and s["xi"][:][mask].max() >= x:
+            print(f"{s.attrs['time']:.3f}")
+            sys.exit(0)
+print("never")

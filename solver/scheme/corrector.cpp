@@ -1,6 +1,7 @@
 #include "scheme/corrector.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace bfsph::solver {
 
@@ -14,16 +15,14 @@ void extremum_centre(const operators::NeighbourList& nl, std::span<const std::in
     const auto i = static_cast<std::size_t>(ii);
     centre[i] = q[i];
     if (kind[i] != 0 || free_surface[i]) continue;
-    double lo = q[i], hi = q[i];
-    bool any = false;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
       const auto j = static_cast<std::size_t>(nb[k]);
       if (kind[j] != 0) continue;
-      lo = any ? std::min(lo, q[j]) : q[j];
-      hi = any ? std::max(hi, q[j]) : q[j];
-      any = true;
+      lo = std::min(lo, q[j]);
+      hi = std::max(hi, q[j]);
     }
-    centre[i] = any ? std::clamp(q[i], std::min(lo, hi), std::max(lo, hi)) : q[i];
+    if (lo <= hi) centre[i] = std::clamp(q[i], lo, hi);  // else: no fluid neighbour
   }
 }
 

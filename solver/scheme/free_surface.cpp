@@ -9,9 +9,11 @@ namespace bfsph::solver {
 namespace {
 
 // The widest empty sector (radians) around particle i among neighbours that count in the colour
-// function, over its whole support.
+// function, over its whole support. The angle buffer is per thread and kept across steps, so a
+// step allocates nothing once it has grown to the largest neighbourhood.
 double largest_gap(const operators::NeighbourList& nl, std::span<const double> volume,
-                   std::size_t i, std::vector<double>& angles) {
+                   std::size_t i) {
+  thread_local std::vector<double> angles;
   const auto nb = nl.neighbours();
   angles.clear();
   for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
@@ -79,8 +81,7 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
   out.candidate.assign(out.flag.begin(), out.flag.end());
   const double shield = h;  // 1.5 dx for the default h = 1.5 dx
   const double open_sector = open_sector_degrees * M_PI / 180;
-  std::vector<double> sectors;
-#pragma omp parallel for schedule(static) reduction(+ : count) firstprivate(sectors)
+#pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.flag[i]) continue;
     const double nx = out.normal_xi[i], nz = out.normal_zeta[i];
@@ -107,7 +108,7 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
     // particle it took up the clump's compression, and the one-sided gradient of that pressure
     // drove it further into the clump (CADAM, dx = 0.04, t = 1.78 s: 4.5 → 6.5 m/s). An empty
     // sector anywhere in the support marks the surface as well.
-    if (blocked && open_sector > 0) blocked = largest_gap(nl, volume, i, sectors) < open_sector;
+    if (blocked && open_sector > 0) blocked = largest_gap(nl, volume, i) < open_sector;
     out.flag[i] = blocked ? 0 : 1;
     count += blocked ? 0 : 1;
   }

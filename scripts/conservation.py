@@ -5,8 +5,10 @@ case.h5 (constant: the Jacobian is 1), y_ref the lowest bed point, against E(0);
 particle count. Prints one line per snapshot (every `every`) and a verdict line:
   max (E - E0)/E0 over the run (target <= +1 %), particles lost.
 Usage: conservation.py OUT [every=10]"""
-import glob, re, sys
+import re, sys
 import h5py, numpy as np
+
+from snapshots import snapshot_files
 
 out = sys.argv[1]
 every = int(sys.argv[2]) if len(sys.argv) > 2 else 10
@@ -20,7 +22,7 @@ with h5py.File(out + "/case.h5", "r") as case:
     volume_of = dict(zip(case["particles/id"][:][kind == 0].tolist(),
                          case["particles/volume"][:][kind == 0].tolist()))
     y_ref = float(case["bottom/h"][:].min())
-files = sorted(glob.glob(out + "/snapshots/snap_*.h5"))
+files = snapshot_files(out)
 if not files:
     sys.exit(f"conservation: no snapshots in {out}/snapshots")
 e0, worst, n0 = None, -np.inf, None

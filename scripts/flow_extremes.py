@@ -4,17 +4,19 @@ largest pressure and the highest particle: the numbers behind the READMEs' "max 
 "splash" and "pressure spike" statements.
 Usage: flow_extremes.py OUT [every=1] [fast=6.0 m/s]
   -> t, max |u| [m/s] at (xi, zeta), particles faster than `fast`, max p [Pa], max zeta [m]"""
-import glob, sys
+import sys
 import h5py, numpy as np
+
+from snapshots import snapshot_files
 
 out = sys.argv[1]
 every = int(sys.argv[2]) if len(sys.argv) > 2 else 1
 fast = float(sys.argv[3]) if len(sys.argv) > 3 else 6.0
-files = sorted(glob.glob(out + "/snapshots/snap_*.h5"))
+files = snapshot_files(out, every)
 if not files:
     sys.exit(f"flow_extremes: no snapshots in {out}/snapshots")
 print("t_s max_speed_m_s at_xi_m at_zeta_m faster_than_%g max_p_Pa max_zeta_m" % fast)
-for f in files[::every] + ([files[-1]] if (len(files) - 1) % every else []):
+for f in files:
     with h5py.File(f, "r") as s:
         u, v, p = s["u"][:], s["v"][:], s["p"][:]
         xi, zeta = s["xi"][:], s["zeta"][:]

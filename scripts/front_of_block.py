@@ -3,11 +3,13 @@
 sill crest, with a pool already beyond it): per run, the first snapshot time at which a particle
 that started behind X0 lies at or beyond X, in the bed-following coordinate xi.
 Usage: front_of_block.py OUT X0 X"""
-import glob, sys
+import sys
 import h5py, numpy as np
 
+from snapshots import snapshot_files
+
 out, x0, x = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
-files = sorted(glob.glob(out + "/snapshots/snap_*.h5"))
+files = snapshot_files(out)
 if not files:
     sys.exit(f"front_of_block: no snapshots in {out}/snapshots")
 with h5py.File(files[0], "r") as s:

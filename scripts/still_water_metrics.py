@@ -5,8 +5,10 @@ sqrt(gH), max |p - rho g (H - y)| over rho g H for particles off the surface and
 Usage: still_water_metrics.py OUT H [margin=0.1]. Exit 1 if a target of the solver issue fails
 (speed < 1 % sqrt(gH), pressure within 2 % of rho g H, surface flat within dx/2, zeta > 0).
 Importable: metrics(OUT, H, margin) returns the numbers (scripts/report.py uses it)."""
-import glob, sys
+import sys
 import h5py, numpy as np
+
+from snapshots import snapshot_files
 
 RHO, G = 1000.0, 9.81
 
@@ -17,7 +19,7 @@ def metrics(out, H, margin=0.1):
     with h5py.File(out + "/case.h5", "r") as case:
         dx = float(case.attrs["dx"])
     worst = dict(speed=0.0, pressure=0.0, surface=0.0, zeta=np.inf)
-    files = sorted(glob.glob(out + "/snapshots/snap_*.h5"))
+    files = snapshot_files(out)
     if not files:
         raise FileNotFoundError(out + "/snapshots/: no snap_*.h5")
     for f in files:

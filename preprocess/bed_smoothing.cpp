@@ -30,25 +30,52 @@ double profile_value(const BedProfile& p, double x) {
   return p.z[k] + t * (p.z[k + 1] - p.z[k]);
 }
 
-double smoothed_profile_value(const BedProfile& p, double x, double s) {
-  // Segments of the polyline, with the two end segments extended to cover the whole window.
+EndTrend end_trend(const BedProfile& p, double s, bool right) {
+  // Least-squares line through the points within s of the end (at least the last two): the last
+  // segment alone of a noisy survey (2 mm apart, 5 mm noise) can slope by 3 and, extended over
+  // the smoothing window, tilt the smoothed bed at the wall.
   const auto& xs = p.x;
   const std::size_t n = xs.size();
-  auto first = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
-      std::upper_bound(xs.begin(), xs.end(), x - s) - xs.begin() - 1, 0,
-      static_cast<std::ptrdiff_t>(n) - 2));
-  double total = 0;
-  for (std::size_t k = first; k + 1 < n; ++k) {
-    double ta = k == 0 ? std::min(xs[0], x - s) : xs[k];
-    double tb = k + 2 == n ? std::max(xs[n - 1], x + s) : xs[k + 1];
-    if (ta >= x + s) break;
-    const double slope = (p.z[k + 1] - p.z[k]) / (xs[k + 1] - xs[k]);
-    const double ua = std::max(-1.0, (ta - x) / s), ub = std::min(1.0, (tb - x) / s);
-    if (ub <= ua) continue;
-    // f(x + s u) = c0 + c1 u on this segment.
-    const double c0 = p.z[k] + slope * (x - xs[k]), c1 = slope * s;
-    total += c0 * (kernel_mass(ub) - kernel_mass(ua)) + c1 * (kernel_moment(ub) - kernel_moment(ua));
+  double sx = 0, sz = 0, sxx = 0, sxz = 0;
+  std::size_t m = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t k = right ? n - 1 - j : j;
+    if (m >= 2 && std::abs(xs[k] - (right ? xs[n - 1] : xs[0])) > s) break;
+    sx += xs[k], sz += p.z[k], sxx += xs[k] * xs[k], sxz += xs[k] * p.z[k];
+    ++m;
   }
+  const double mm = static_cast<double>(m);
+  const double slope = (mm * sxz - sx * sz) / (mm * sxx - sx * sx);
+  const double x_end = right ? xs[n - 1] : xs[0];
+  return {(sz + slope * (mm * x_end - sx)) / mm, slope};
+}
+
+double smoothed_profile_value(const BedProfile& p, double x, double s) {
+  const auto& xs = p.x;
+  const std::size_t n = xs.size();
+  double total = 0;
+  // ∫ K over [t0, t1] of the line z0 + slope (t − x0), in u = (t − x)/s.
+  const auto piece = [&](double t0, double t1, double x0, double z0, double slope) {
+    const double ua = std::max(-1.0, (t0 - x) / s), ub = std::min(1.0, (t1 - x) / s);
+    if (ub <= ua) return;
+    const double c0 = z0 + slope * (x - x0), c1 = slope * s;
+    total +=
+        c0 * (kernel_mass(ub) - kernel_mass(ua)) + c1 * (kernel_moment(ub) - kernel_moment(ua));
+  };
+  // Beyond its ends the profile goes on straight, along the trend of its last stretch.
+  if (x - s < xs[0]) {
+    const auto t = end_trend(p, s, false);
+    piece(x - s, xs[0], xs[0], t.value, t.slope);
+  }
+  if (x + s > xs[n - 1]) {
+    const auto t = end_trend(p, s, true);
+    piece(xs[n - 1], x + s, xs[n - 1], t.value, t.slope);
+  }
+  auto first = static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(std::upper_bound(xs.begin(), xs.end(), x - s) - xs.begin() - 1, 0,
+                                 static_cast<std::ptrdiff_t>(n) - 2));
+  for (std::size_t k = first; k + 1 < n && xs[k] < x + s; ++k)
+    piece(xs[k], xs[k + 1], xs[k], p.z[k], (p.z[k + 1] - p.z[k]) / (xs[k + 1] - xs[k]));
   return total;
 }
 

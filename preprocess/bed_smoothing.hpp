@@ -11,8 +11,16 @@ namespace bfsph {
 // The input polyline at x, extended linearly beyond its ends.
 double profile_value(const BedProfile& profile, double x);
 
+// The least-squares line through the profile's points within s of its left or right end (at
+// least two), as its value at the end point and its slope.
+struct EndTrend {
+  double value, slope;
+};
+EndTrend end_trend(const BedProfile& profile, double s, bool right);
+
 // Triweight K(u) = 35/32 (1 - u²)³ on |u| < 1, scaled to radius s: C², unit mass, and exact on
-// linear pieces, so straight stretches of the bed are left where they are.
+// linear pieces, so straight stretches of the bed are left where they are. Beyond its ends the
+// profile continues along end_trend.
 double smoothed_profile_value(const BedProfile& profile, double x, double s);
 
 // Spline over [a, b]. With s = 0, interpolates the input points (plus linear extensions to reach

@@ -21,6 +21,26 @@ TEST(BedSmoothing, LeavesStraightStretchesWhereTheyAre) {
     EXPECT_NEAR(smoothed_profile_value(p, x, 0.3), 0.1 + 0.2 * x, 1e-13);
 }
 
+TEST(BedSmoothing, NoisyEndsContinueAlongTheirTrend) {
+  // A survey of the line z = 0.1 − 0.01 x every 2 mm with ±5 mm alternating noise: the last
+  // segment slopes by ±5, but the least-squares line through the last window does not, so the
+  // smoothed bed at and past the ends stays on the line to well within the noise.
+  std::vector<double> x, z;
+  for (int k = 0; k <= 1000; ++k) {
+    x.push_back(0.002 * k);
+    z.push_back(0.1 - 0.01 * x.back() + (k % 2 ? 0.005 : -0.005));
+  }
+  const auto p = profile(x, z);
+  EXPECT_NEAR(end_trend(p, 0.1, false).slope, -0.01, 0.05);
+  EXPECT_NEAR(end_trend(p, 0.1, true).slope, -0.01, 0.05);
+  EXPECT_NEAR(end_trend(p, 0.1, false).value, 0.1, 1e-3);
+  EXPECT_NEAR(end_trend(p, 0.1, true).value, 0.08, 1e-3);
+  for (double at : {-0.1, 0.0, 0.05, 1.95, 2.0, 2.1})
+    EXPECT_NEAR(smoothed_profile_value(p, at, 0.1), 0.1 - 0.01 * at, 1e-3) << at;
+  const auto spline = fit_bed(p, 0.1, -0.12, 2.12, 0.1 / 8);
+  for (double at = -0.12; at <= 2.12; at += 0.01) EXPECT_LT(std::abs(spline(at).dh), 0.1) << at;
+}
+
 TEST(BedSmoothing, KinkDeviationStaysWithinTheBound) {
   // A crest with slopes +m and -m: the smoothed crest drops by exactly (2m/2) s E|u|, with
   // E|u| = 35/128 for the triweight; nowhere is the deviation larger.

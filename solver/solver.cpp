@@ -107,6 +107,20 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     for (auto& r : reference_density_) r = std::max(r, c0_);
   }
   ppe_solution_ = Eigen::Map<const Eigen::VectorXd>(pa.p.data(), static_cast<Eigen::Index>(n));
+  {
+    // E(0) from the seeding, not the checkpoint: a restart holds the run to the same limit.
+    const auto& initial = case_data_.particles;
+    const auto& knots = case_data_.bottom.values();
+    energy_y_ref_ = *std::min_element(knots.begin(), knots.end());
+    std::vector<double> y(n);
+    for (std::size_t i = 0; i < n; ++i)
+      y[i] = initial.zeta[i] + case_data_.bottom.value(initial.xi[i]);
+    energy_initial_ =
+        kinetic_energy(initial.kind, initial.volume, c.physics.rho, initial.u, initial.v) +
+        potential_energy(initial.kind, initial.volume, c.physics.rho, c.physics.g, y,
+                         energy_y_ref_);
+    energy_checked_ = energy_initial_ > 0 && !(c.geometry.lid && c.physics.lid_velocity != 0);
+  }
 }
 
 // ---- the time loop -----------------------------------------------------------------------
@@ -174,6 +188,7 @@ void Solver::step() {
   build_neighbours();
   update_operators();
   detect_surface();
+  check_conservation();
   set_wall_velocities();
   predict(dt);
   solve_pressure(dt);
@@ -241,6 +256,60 @@ void Solver::detect_surface() {
   state_.free_surface = surface_.flag;
 }
 
+void Solver::check_conservation() {
+  auto t = timers_.scope("operators");
+  const auto& pa = state_.particles;
+  const auto& g = config_.guard;
+  if (energy_checked_) {
+    const double e =
+        kinetic_energy(pa.kind, volume_, constants_.rho, pa.u, pa.v) +
+        potential_energy(pa.kind, volume_, constants_.rho, constants_.g, bed_.y, energy_y_ref_);
+    energy_gain_ = (e - energy_initial_) / energy_initial_;
+    energy_gain_max_ = std::max(energy_gain_max_, energy_gain_);
+  }
+  density_drift_ =
+      mean_interior_density_error(neighbours_, pa.kind, state_.free_surface, density_, c0_);
+  const auto percent = [](double f) {
+    std::ostringstream os;
+    os << std::showpos << std::setprecision(3) << 100 * f << " %";
+    return os.str();
+  };
+  const auto warn = [&](bool& warned, const std::string& what) {
+    if (warned) return;
+    warned = true;
+    log_.line("warning: " + what);
+    std::cerr << "bfsph-solve: warning at t = " << state_.time << " s: " << what << "\n";
+  };
+  if (energy_checked_ && energy_gain_ > g.energy_warning)
+    warn(energy_warned_, "kinetic + potential energy is " + percent(energy_gain_) +
+                             " above its initial value (guard.energy_warning); " +
+                             energy_budget_.describe() + " since this run started");
+  if (std::abs(density_drift_) > g.density_warning)
+    warn(density_warned_, "the interior fluid density has drifted by " + percent(density_drift_) +
+                              " (guard.density_warning)");
+  if (energy_checked_ && energy_gain_ > g.energy_gain)
+    fail("energy rose " + percent(energy_gain_) +
+             " above its initial value, beyond guard.energy_gain = " + percent(g.energy_gain) +
+             ": the scheme is adding energy (" + energy_budget_.describe() +
+             " since this run started)",
+         -1);
+  if (std::isfinite(density_drift_) && std::abs(density_drift_) > g.density_drift)
+    fail("the interior fluid density drifted by " + percent(density_drift_) +
+             ", beyond guard.density_drift = " + percent(g.density_drift),
+         -1);
+}
+
+std::string Solver::conservation_line() const {
+  std::ostringstream os;
+  os << std::showpos << std::setprecision(3);
+  if (energy_checked_)
+    os << "energy " << 100 * energy_gain_ << " % of E(0) (max " << 100 * energy_gain_max_
+       << " %), ";
+  os << "interior density drift " << 100 * density_drift_
+     << " %; energy budget of this run: " << energy_budget_.describe();
+  return os.str();
+}
+
 void Solver::set_wall_velocities() {
   auto t = timers_.scope("operators");
   auto& pa = state_.particles;
@@ -254,6 +323,7 @@ void Solver::predict(double dt) {
   auto& pa = state_.particles;
   u_old_ = pa.u;
   v_old_ = pa.v;
+  const double k_before = kinetic_energy(pa.kind, volume_, constants_.rho, pa.u, pa.v);
   predict_velocity(transformed_, {pa.kind, pa.u, pa.v, constants_.nu, dt}, lap_u_, lap_v_, u_star_,
                    v_star_);
   if (bed_roughness_ > 0) {
@@ -266,6 +336,8 @@ void Solver::predict(double dt) {
       v_star_[i] += dt * scratch_b_[i];
     }
   }
+  energy_budget_.viscosity +=
+      kinetic_energy(pa.kind, volume_, constants_.rho, u_star_, v_star_) - k_before;
   // Wall and dummy particles take the mirrored predicted velocity of their fluid neighbours, as in
   // the viscous term: with u* = 0 there, fluid sliding along the bed sees a no-slip wall, and at a
   // surge tip (wall ahead of and below the fluid, none above) the corrected gradient of that step
@@ -363,14 +435,24 @@ void Solver::correct(double dt) {
                            constants_.g,
                            dt,
                            config_.ppe.limit_extrema};
+  const double rho = constants_.rho;
+  const double k_star = kinetic_energy(pa.kind, volume_, rho, u_star_, v_star_);
   correct_velocity(transformed_, in, dpdx_, dpdy_, scratch_a_, scratch_b_, pa.u, pa.v);
+  const double k_corrected = kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v);
+  for (std::size_t i = 0; i < pa.size(); ++i) scratch_a_[i] = dt * pa.v[i];
+  energy_budget_.pressure +=
+      k_corrected - k_star +
+      potential_energy_change(pa.kind, volume_, rho, constants_.g, scratch_a_, {}, {});
   bed_contacts_ +=
       bed_contact(pa.kind, state_.free_surface, pa.zeta, bed_.dh, 0.5 * constants_.dx, pa.u, pa.v);
+  energy_budget_.bed_contact += kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v) - k_corrected;
 }
 
 void Solver::shift_and_move(double dt) {
   auto t = timers_.scope("shifting");
   auto& pa = state_.particles;
+  const double rho = constants_.rho;
+  const double k_unshifted = kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v);
   if (config_.shifting.enabled) {
     const ShiftingInputs in{pa.kind,
                             colour_volume_,
@@ -382,9 +464,14 @@ void Solver::shift_and_move(double dt) {
     particle_shifting(geometry_.gradient(), surface_, in, shift_xi_, shift_zeta_, pa.u, pa.v,
                       scratch_a_, scratch_b_, scratch_c_, scratch_d_);
   }
+  const double k_shifted = kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v);
+  energy_budget_.shifting +=
+      k_shifted - k_unshifted +
+      potential_energy_change(pa.kind, volume_, rho, constants_.g, shift_zeta_, bed_.dh, shift_xi_);
   const auto moved = move_particles(pa.kind, bed_.dh, shift_xi_, shift_zeta_, constants_, dt, pa.xi,
                                     pa.zeta, pa.u, pa.v);
   wall_corrections_ += moved.wall_corrections;
+  energy_budget_.wall_clamp += kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v) - k_shifted;
   if (moved.escaped >= 0) fail("particle left the domain: " + moved.escape_cause, moved.escaped);
 }
 
@@ -421,6 +508,8 @@ void Solver::write_snapshot_if_due() {
   if (state_.time + 1e-12 < state_.next_output_time) return;
   auto t = timers_.scope("output");
   write_snapshot(options_.out_dir, state_, case_data_.bottom);
+  if (state_.step > 0)
+    log_.line("t = " + std::to_string(state_.time) + " s: " + conservation_line());
   ++state_.output_index;
   // Output times are multiples of the interval, so restarts and reruns sample the same instants.
   const double interval = config_.time.output_interval;
@@ -456,8 +545,10 @@ void Solver::finish(const std::string& status) {
      << " particle-steps/s); wall corrections " << wall_corrections_ << ", bed contacts "
      << bed_contacts_ << ", non-elliptic PPE rows given Morris weights " << ppe_rows_replaced_;
   log_.line(os.str());
+  log_.line(conservation_line());
   if (!options_.quiet) {
-    std::cerr << "bfsph-solve: " << os.str() << "\n";
+    std::cerr << "bfsph-solve: " << os.str() << "\n"
+              << "bfsph-solve: " << conservation_line() << "\n";
     timers_.report(std::cerr);
   }
 }

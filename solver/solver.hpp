@@ -19,6 +19,7 @@
 #include "scheme/assemble_ppe.hpp"
 #include "scheme/closed_domain_ppe.hpp"
 #include "scheme/free_surface.hpp"
+#include "scheme/mechanical_energy.hpp"
 #include "scheme/scheme_context.hpp"
 #include "scheme/solve_ppe.hpp"
 #include "scheme/wall_boundary.hpp"
@@ -49,6 +50,7 @@ class Solver {
   void build_neighbours();
   void update_operators();
   void detect_surface();
+  void check_conservation();
   void set_wall_velocities();
   void predict(double dt);
   void solve_pressure(double dt);
@@ -88,6 +90,14 @@ class Solver {
   double c0_ = 1;
   std::vector<double> reference_density_;
   double bed_roughness_ = 0;
+
+  // Conservation (guard.*): E(0) of the seeding, its reference height, and this run's record.
+  double energy_initial_ = 0, energy_y_ref_ = 0;
+  bool energy_checked_ = true;  // false with a moving lid (it does work) or E(0) = 0
+  double energy_gain_ = 0, energy_gain_max_ = 0, density_drift_ = 0;
+  bool energy_warned_ = false, density_warned_ = false;
+  EnergyBudget energy_budget_;
+  std::string conservation_line() const;
 
   // Work arrays, sized once.
   std::vector<std::uint8_t> wet_rows_left_, wet_rows_right_;

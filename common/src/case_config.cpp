@@ -202,6 +202,25 @@ const ParameterTable<ShiftingConfig>& shifting_table() {
   return t;
 }
 
+const ParameterTable<GuardConfig>& guard_table() {
+  // E = Σ ρV(|u|²/2 + g(y − y_bed,min)) of the fluid. With no inflow and a fixed bed it can only
+  // fall; a rise is the scheme's error (measured: +3 % to +10 % in a dam break at L/dx = 60 to
+  // 20, then stable), so the default stop leaves coarse validation runs alone and ends runaways.
+  static const auto t =
+      ParameterTable<GuardConfig>("guard", "conservation limits: beyond them the run stops")
+          .real("energy_gain", &GuardConfig::energy_gain, 0.2, 0.0, 1e6,
+                "stop when kinetic + potential energy exceeds its initial value by this "
+                "fraction (not checked with a moving lid or zero initial energy)")
+          .real("energy_warning", &GuardConfig::energy_warning, 0.01, 0.0, 1e6,
+                "note in solve.log and on stderr, once, an energy rise above this fraction")
+          .real("density_drift", &GuardConfig::density_drift, 0.1, 0.0, 1e6,
+                "stop when the mean C/C0 - 1 of interior fluid particles (no surface particle "
+                "in the support) departs from 0 by more than this")
+          .real("density_warning", &GuardConfig::density_warning, 0.01, 0.0, 1e6,
+                "note, once, a mean interior density drift above this");
+  return t;
+}
+
 const ParameterTable<FluidRegionConfig>& fluid_table() {
   static const auto t =
       ParameterTable<FluidRegionConfig>("fluid", "an initial water region (repeatable)")
@@ -333,7 +352,7 @@ CaseConfig parse_root(const toml::value& root, const std::string& name,
   ReadContext ctx{name, base_dir, "", check_paths};
   static const std::set<std::string> sections = {"case",  "geometry", "particles",    "physics",
                                                  "time",  "ppe",      "free_surface", "shifting",
-                                                 "fluid", "gauge",    "reference"};
+                                                 "guard", "fluid",    "gauge",        "reference"};
   for (const auto& [key, value] : root.as_table()) {
     if (!sections.count(key)) {
       std::string list;
@@ -351,6 +370,7 @@ CaseConfig parse_root(const toml::value& root, const std::string& name,
   read_section(root, ppe_table(), c.ppe, ctx);
   read_section(root, free_surface_table(), c.free_surface, ctx);
   read_section(root, shifting_table(), c.shifting, ctx);
+  read_section(root, guard_table(), c.guard, ctx);
   c.fluid = read_array(root, fluid_table(), ctx);
   c.gauges = read_array(root, gauge_table(), ctx);
   c.references = read_array(root, reference_table(), ctx);
@@ -440,6 +460,7 @@ std::string resolved_toml(const CaseConfig& c) {
   section(ppe_table(), c.ppe);
   section(free_surface_table(), c.free_surface);
   section(shifting_table(), c.shifting);
+  section(guard_table(), c.guard);
   array(fluid_table(), c.fluid);
   array(gauge_table(), c.gauges);
   array(reference_table(), c.references);
@@ -455,6 +476,7 @@ void describe_parameters(std::ostream& os) {
   ppe_table().describe(os, "[ppe]");
   free_surface_table().describe(os, "[free_surface]");
   shifting_table().describe(os, "[shifting]");
+  guard_table().describe(os, "[guard]");
   fluid_table().describe(os, "[[fluid]]");
   gauge_table().describe(os, "[[gauge]]");
   reference_table().describe(os, "[[reference]]");

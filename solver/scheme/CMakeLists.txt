@@ -16,6 +16,7 @@ add_library(bfsph_solver STATIC
   particle_motion.cpp
   time_step_size.cpp
   blow_up_guard.cpp
+  mechanical_energy.cpp
   ../solver.cpp)
 target_include_directories(bfsph_solver PUBLIC ${PROJECT_SOURCE_DIR}/solver)
 target_include_directories(bfsph_solver SYSTEM PUBLIC ${UMFPACK_INCLUDE_DIR})

@@ -20,6 +20,28 @@ void number_density(const operators::NeighbourList& nl, std::span<const double> 
   }
 }
 
+double mean_interior_density_error(const operators::NeighbourList& nl,
+                                   std::span<const std::int32_t> kind,
+                                   std::span<const std::int32_t> free_surface,
+                                   std::span<const double> c, double c0) {
+  const auto nb = nl.neighbours();
+  const auto n = static_cast<std::int64_t>(nl.particle_count());
+  double sum = 0;
+  std::int64_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sum, count)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    if (kind[i] != 0 || free_surface[i]) continue;
+    bool interior = true;
+    for (std::size_t k = nl.begin(i); k < nl.end(i) && interior; ++k)
+      interior = !free_surface[static_cast<std::size_t>(nb[k])];
+    if (!interior) continue;
+    sum += c[i] / c0 - 1;
+    ++count;
+  }
+  return count > 0 ? sum / static_cast<double>(count) : std::nan("");
+}
+
 double lattice_number_density(const operators::Kernel& kernel, double dx) {
   const int reach = static_cast<int>(std::ceil(kernel.support_radius() / dx)) + 1;
   double sum = 0;

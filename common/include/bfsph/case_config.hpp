@@ -78,6 +78,15 @@ struct ShiftingConfig {
   double max_fraction = 0.1;  // cap on one step's shift, as a fraction of dx
 };
 
+// Conservation limits a run is held to (issue #7): beyond them it stops with the cause named,
+// instead of going on to produce a flow the scheme has invented.
+struct GuardConfig {
+  double energy_gain = 0.2;       // stop: (E - E0)/E0 above this
+  double energy_warning = 0.01;   // note once: (E - E0)/E0 above this
+  double density_drift = 0.1;     // stop: |mean interior C/C0 - 1| above this
+  double density_warning = 0.01;  // note once
+};
+
 // One initial water region: a polygon, or a still-water level over an x-interval.
 struct FluidRegionConfig {
   std::string type;  // level | polygon
@@ -108,6 +117,7 @@ struct CaseConfig {
   PpeConfig ppe;
   FreeSurfaceConfig free_surface;
   ShiftingConfig shifting;
+  GuardConfig guard;
   std::vector<FluidRegionConfig> fluid;
   std::vector<GaugeConfig> gauges;
   std::vector<ReferenceConfig> references;

@@ -78,5 +78,38 @@ TEST(NumberDensity, SurfaceAndBedParticles) {
   }
 }
 
+TEST(NumberDensity, InteriorErrorIsZeroOnTheLatticeAndPositiveWhenSqueezed) {
+  // The interior mean skips the top rows (surface particles and those within a support of one):
+  // on the lattice it is 0 to rounding; squeezed to 0.9 dx vertically it reads ≈ +11 %.
+  for (double squeeze : {1.0, 0.9}) {
+    auto s = test::make_scheme_layout(0.02, 16, 12, 16);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.kind[i] == 0) s.zeta[i] *= squeeze;
+    const auto kernel = Kernel::from_spacing(s.dx);
+    operators::NeighbourList nl(kernel);
+    nl.build(s.xi, s.zeta);
+    std::vector<double> c(s.size());
+    number_density(nl, s.volume, c);
+    std::vector<std::int32_t> surface(s.size(), 0);
+    for (std::size_t a = 0; a < s.nx; ++a) surface[s.fluid(a, s.nz - 1)] = 1;
+    const double c0 = lattice_number_density(kernel, s.dx);
+    const double error = mean_interior_density_error(nl, s.kind, surface, c, c0);
+    if (squeeze == 1.0) {
+      EXPECT_NEAR(error, 0.0, 1e-12);
+    } else {
+      EXPECT_GT(error, 0.05);
+      EXPECT_LT(error, 0.15);
+    }
+  }
+  // Nothing interior: NaN, not 0.
+  auto s = test::make_scheme_layout(0.02, 4, 2, 4);
+  operators::NeighbourList nl(Kernel::from_spacing(s.dx));
+  nl.build(s.xi, s.zeta);
+  std::vector<double> c(s.size(), 1.0);
+  std::vector<std::int32_t> surface(s.size(), 0);
+  for (std::size_t i = 0; i < s.size(); ++i) surface[i] = s.kind[i] == 0;
+  EXPECT_TRUE(std::isnan(mean_interior_density_error(nl, s.kind, surface, c, 1.0)));
+}
+
 }  // namespace
 }  // namespace bfsph::solver

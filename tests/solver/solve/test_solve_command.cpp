@@ -387,6 +387,39 @@ TEST(SolveCommand, CollapsingTimeStepIsNamed) {
   EXPECT_NE(r.output.find("time.dt_min"), std::string::npos) << r.output;
 }
 
+TEST(SolveCommand, DensityDriftBeyondTheGuardIsNamed) {
+  // The column squeezed to 0.8 of its height packs its interior 24 % denser than the lattice.
+  testing::TempDir dir;
+  const auto out = rigged_case(dir, tiny_dam_break, [](CaseData& data) {
+    for (std::size_t i = 0; i < data.particles.size(); ++i)
+      if (data.particles.kind[i] == 0) data.particles.zeta[i] *= 0.8;
+  });
+  const auto r = solve(out);
+  expect_failed_run(out, r, "interior fluid density drifted");
+  EXPECT_NE(r.output.find("guard.density_drift"), std::string::npos) << r.output;
+}
+
+TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {
+  // A checkpoint whose fluid moves 1.5 m/s faster than the run left it holds ~80 % more energy
+  // than the seeding had: the restarted run must stop at once, naming the guard and the budget.
+  testing::TempDir dir;
+  const auto out = rigged_case(dir, tiny_dam_break, [](CaseData&) {});
+  ASSERT_EQ(solve(out, "--quiet --threads 1 --max-steps 2").status, 0);
+  {
+    std::ifstream log(out / "solve.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("energy budget of this run: pressure"), std::string::npos) << text;
+  }
+  auto state = read_checkpoint(checkpoint_path(out));
+  for (std::size_t i = 0; i < state.particles.size(); ++i)
+    if (state.particles.kind[i] == 0) state.particles.u[i] += 1.5;
+  write_checkpoint(out, state, read_checkpoint_log(checkpoint_path(out)));
+  const auto r = solve(out, "--quiet --threads 1 --restart");
+  expect_failed_run(out, r, "energy rose");
+  EXPECT_NE(r.output.find("guard.energy_gain"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the scheme is adding energy (pressure"), std::string::npos) << r.output;
+}
+
 // ---- 5. bad inputs -----------------------------------------------------------------------------
 
 TEST(SolveCommand, FolderWithoutCaseFileIsAnInputError) {

@@ -10,6 +10,7 @@
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
 #   make fuzz [FUZZ_SECONDS=60]   libFuzzer on the case-file and bed-table parsers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
+#   make hard-cases           the hard cases of issue #7 (opt-in, long) -> reports/hard_cases.md
 #   make new-case NAME=<name> BED=<profile.csv or CAD file>   scaffold geometries/<name>/
 #   make bench [BENCH_ARGS=]  solver performance, 10^4..10^6 particles -> reports/performance.*
 #                             (BENCH_ARGS=--quick: three small sizes; --profile: a perf profile;
@@ -19,9 +20,12 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
-CASES := $(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml)))
+# The validation cases (`make cases`); the hard cases of issue #7 and the benchmark's basin run
+# from their own targets and reports.
+HARD_CASES := steep_bump dam_break_overturning cadam_long lee_wet_dry noisy_bathymetry basin_million
+CASES := $(filter-out $(HARD_CASES) bench_basin,$(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml))))
 
-.PHONY: deps configure build test demo case cases bench bench-operators bench-still-water alpha-sweep fuzz report new-case format clean
+.PHONY: deps configure build test demo case cases hard-cases bench bench-operators bench-still-water alpha-sweep fuzz report new-case format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -72,7 +76,13 @@ fuzz: deps
 
 # The validation report of whatever is in runs/ (no build needed: reads the run folders).
 report:
-	@/usr/bin/python3 scripts/report.py --runs runs --geometries geometries --out reports
+	@/usr/bin/python3 scripts/report.py --runs runs --geometries geometries --out reports --skip-cases "$(HARD_CASES) bench_basin"
+
+# Opt-in (hours on 2 cores if nothing stops early): every hard case of issue #7 at its own dx,
+# each held to its [guard] limits, then their table -> reports/hard_cases.md.
+hard-cases: build
+	@for c in $(HARD_CASES); do bash scripts/run_case.sh $$c "" "" $(BIN) || exit 1; done
+	@/usr/bin/python3 scripts/hard_cases.py --runs runs --out reports $(HARD_CASES)
 
 # A new case from a bed file (a CAD bed needs the built bfsph-preprocess: `make build` first).
 BED ?=

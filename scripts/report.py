@@ -301,23 +301,26 @@ def sort_key(r):
             -(r["dx"] or 0), r["name"])
 
 
-def write_report(runs_dir, geometries_dir, out_dir, repo):
-    cases = sorted(d for d in os.listdir(geometries_dir)
-                   if os.path.isfile(os.path.join(geometries_dir, d, "case.toml"))) \
+def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
+    all_cases = sorted(d for d in os.listdir(geometries_dir)
+                       if os.path.isfile(os.path.join(geometries_dir, d, "case.toml"))) \
         if os.path.isdir(geometries_dir) else []
+    cases = [c for c in all_cases if c not in skip_cases]
 
     # A run folder is named <case>-<dx>... (scripts/run_case.sh) or holds a stage's output;
     # anything else under runs/ (the benchmark's and the alpha sweep's work folders) is not one.
     def is_run_folder(d):
         path = os.path.join(runs_dir, d)
         return (not d.startswith(".") and os.path.isdir(path) and
+                not any(d.startswith(c + "-") for c in skip_cases) and
                 (any(d.startswith(c + "-") for c in cases) or
                  any(os.path.exists(os.path.join(path, f))
                      for f in ("summary.json", "run.h5", "case.h5"))))
 
     folders = sorted(os.path.join(runs_dir, d) for d in os.listdir(runs_dir)
                      if is_run_folder(d)) if os.path.isdir(runs_dir) else []
-    runs = sorted((read_run(f) for f in folders), key=sort_key)
+    runs = sorted((r for r in map(read_run, folders) if r["case"] not in skip_cases),
+                  key=sort_key)
     run_cases = sorted({r["case"] for r in runs})
 
     os.makedirs(out_dir, exist_ok=True)
@@ -390,9 +393,11 @@ def main(argv=None):
     p.add_argument("--runs", default=os.path.join(here, "runs"))
     p.add_argument("--geometries", default=os.path.join(here, "geometries"))
     p.add_argument("--out", default=os.path.join(here, "reports"))
+    p.add_argument("--skip-cases", default="",
+                   help="space-separated cases reported elsewhere (the hard cases, the benchmark)")
     a = p.parse_args(argv)
     md, runs = write_report(os.path.abspath(a.runs), os.path.abspath(a.geometries),
-                            os.path.abspath(a.out), here)
+                            os.path.abspath(a.out), here, set(a.skip_cases.split()))
     print(f"report: {md} ({len(runs)} run folders, "
           f"{sum(not r['ok'] for r in runs)} missing, failed or incomplete)")
     return 0

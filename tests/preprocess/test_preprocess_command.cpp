@@ -63,7 +63,9 @@ TEST_P(LibraryCase, PreprocessesAndReadsBack) {
 
 INSTANTIATE_TEST_SUITE_P(Geometries, LibraryCase,
                          ::testing::Values("cadam_bump", "soares_frazao_2007", "dam_break_flat",
-                                           "still_water_bump", "steep_bump"));
+                                           "still_water_bump", "steep_bump", "lee_wet_dry",
+                                           "noisy_bathymetry", "dam_break_overturning",
+                                           "cadam_long"));
 
 struct BadInput {
   const char* name;

@@ -8,3 +8,7 @@ set_tests_properties(scripts.report PROPERTIES TIMEOUT 60)
 add_test(NAME scripts.new_case
   COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_new_case.py $<TARGET_FILE:bfsph-preprocess>)
 set_tests_properties(scripts.new_case PROPERTIES TIMEOUT 60)
+add_test(NAME scripts.hard_cases
+  COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_hard_cases.py
+    $<TARGET_FILE:bfsph-preprocess> $<TARGET_FILE:bfsph-solve> $<TARGET_FILE:bfsph-postprocess>)
+set_tests_properties(scripts.hard_cases PROPERTIES TIMEOUT 120)

@@ -292,11 +292,11 @@ void Solver::check_conservation() {
              " above its initial value, beyond guard.energy_gain = " + percent(g.energy_gain) +
              ": the scheme is adding energy (" + energy_budget_.describe() +
              " since this run started)",
-         -1);
+         -1, "conservation limit");
   if (std::isfinite(density_drift_) && std::abs(density_drift_) > g.density_drift)
     fail("the interior fluid density drifted by " + percent(density_drift_) +
              ", beyond guard.density_drift = " + percent(g.density_drift),
-         -1);
+         -1, "conservation limit");
 }
 
 std::string Solver::conservation_line() const {
@@ -577,9 +577,9 @@ void Solver::log_neighbourhood(std::size_t i) {
     row(static_cast<std::size_t>(nb[k]), neighbours_.xi_ij()[k], neighbours_.zeta_ij()[k]);
 }
 
-void Solver::fail(const std::string& cause, std::int64_t particle) {
+void Solver::fail(const std::string& cause, std::int64_t particle, const char* what) {
   std::ostringstream os;
-  os << "blow-up at step " << state_.step << ", t = " << state_.time << " s: " << cause;
+  os << what << " at step " << state_.step << ", t = " << state_.time << " s: " << cause;
   if (particle >= 0) {
     const auto i = static_cast<std::size_t>(particle);
     const auto& pa = state_.particles;

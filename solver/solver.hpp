@@ -65,7 +65,9 @@ class Solver {
   void write_checkpoint_now();
   void finish(const std::string& status);
   bool finished_ = false;  // finish() was called: run.h5 holds this run's status
-  [[noreturn]] void fail(const std::string& cause, std::int64_t particle);
+  // `what` heads the message: a blow-up, or a conservation limit the run was held to.
+  [[noreturn]] void fail(const std::string& cause, std::int64_t particle,
+                         const char* what = "blow-up");
   void log_neighbourhood(std::size_t i);
 
   const CaseConfig config_;

@@ -439,10 +439,10 @@ void Solver::correct(double dt) {
   const double k_star = kinetic_energy(pa.kind, volume_, rho, u_star_, v_star_);
   correct_velocity(transformed_, in, dpdx_, dpdy_, scratch_a_, scratch_b_, pa.u, pa.v);
   const double k_corrected = kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v);
-  for (std::size_t i = 0; i < pa.size(); ++i) scratch_a_[i] = dt * pa.v[i];
+  // The move carries the new velocity's potential energy, ρVg v Δt: gravity's work cancels.
   energy_budget_.pressure +=
       k_corrected - k_star +
-      potential_energy_change(pa.kind, volume_, rho, constants_.g, scratch_a_, {}, {});
+      potential_energy_change(pa.kind, volume_, rho, constants_.g * dt, pa.v, {}, {});
   bed_contacts_ +=
       bed_contact(pa.kind, state_.free_surface, pa.zeta, bed_.dh, 0.5 * constants_.dx, pa.u, pa.v);
   energy_budget_.bed_contact += kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v) - k_corrected;

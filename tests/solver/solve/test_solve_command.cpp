@@ -416,6 +416,7 @@ TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {
   write_checkpoint(out, state, read_checkpoint_log(checkpoint_path(out)));
   const auto r = solve(out, "--quiet --threads 1 --restart");
   expect_failed_run(out, r, "energy rose");
+  EXPECT_NE(r.output.find("conservation limit at step"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("guard.energy_gain"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the scheme is adding energy (pressure"), std::string::npos) << r.output;
 }

@@ -38,7 +38,7 @@ def solver_energy_max(folder):
     """max (E - E0)/E0 over every step, from the solver's last conservation line in solve.log."""
     try:
         with open(os.path.join(folder, "solve.log")) as f:
-            found = re.findall(r"energy [+-][0-9.e+-]+ % of E\(0\) \(max ([+-][0-9.e+-]+) %\)", f.read())
+            found = re.findall(r"energy [+-][0-9.e+-]+ % of E\(0\) \(max ([+-][0-9.e+-]+) %", f.read())
         return float(found[-1]) / 100 if found else None
     except OSError:
         return None

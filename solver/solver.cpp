@@ -304,7 +304,8 @@ std::string Solver::conservation_line() const {
   os << std::showpos << std::setprecision(3);
   if (energy_checked_)
     os << "energy " << 100 * energy_gain_ << " % of E(0) (max " << 100 * energy_gain_max_
-       << " %), ";
+       << " %, E(0) = " << std::noshowpos << std::setprecision(6) << energy_initial_ << std::showpos
+       << std::setprecision(3) << " J/m), ";
   os << "interior density drift " << 100 * density_drift_
      << " %; energy budget of this run: " << energy_budget_.describe();
   return os.str();

@@ -399,6 +399,33 @@ TEST(SolveCommand, DensityDriftBeyondTheGuardIsNamed) {
   EXPECT_NE(r.output.find("guard.density_drift"), std::string::npos) << r.output;
 }
 
+TEST(SolveCommand, EnergyBudgetAccountsForTheEnergyChange) {
+  // The budget's terms (pressure work, shifting, viscosity, bed contact, wall clamp) must add up
+  // to E − E(0) up to the time-integration remainder: 0.15 s of the collapse at L/dx = 20, where
+  // E changes by about 1 % of E(0).
+  testing::TempDir dir;
+  const auto out = rigged_case(
+      dir, {"particles.dx=0.0073", "time.end=0.15", "time.output_interval=0.05"}, [](CaseData&) {});
+  ASSERT_EQ(solve(out).status, 0);
+  std::ifstream log(out / "solve.log");
+  std::string line, last;
+  while (std::getline(log, line))
+    if (line.find("energy budget of this run") != std::string::npos) last = line;
+  ASSERT_FALSE(last.empty());
+  const auto number_after = [&](const std::string& key) {
+    const auto at = last.find(key);
+    EXPECT_NE(at, std::string::npos) << key << " in " << last;
+    return at == std::string::npos ? 0.0 : std::stod(last.substr(at + key.size()));
+  };
+  const double gain = number_after("energy ") / 100, e0 = number_after("E(0) = ");
+  const double total = number_after("pressure ") + number_after("shifting ") +
+                       number_after("viscosity and friction ") + number_after("bed contact ") +
+                       number_after("wall clamp ");
+  EXPECT_GT(e0, 60.0);
+  EXPECT_GT(std::abs(gain * e0), 0.1) << last;  // the collapse does change E
+  EXPECT_NEAR(total, gain * e0, 0.05 * std::abs(gain * e0) + 0.01) << last;
+}
+
 TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {
   // A checkpoint whose fluid moves 1.5 m/s faster than the run left it holds ~80 % more energy
   // than the seeding had: the restarted run must stop at once, naming the guard and the budget.

@@ -111,6 +111,11 @@ const BadInput bad_inputs[] = {
      "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
      "case.toml:4: geometry.x_max must be a number"},
     {"bad_cad", "bed.geo", "Point(1) = {0, 0, 0;\n", good_case, "bed.geo"},
+    {"negative_guard", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "[guard]\nenergy_gain = -0.5\n"
+     "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "case.toml:8: guard.energy_gain = -0.5 is out of range [0.0, 1e+06]"},
 };
 
 void PrintTo(const BadInput& bad, std::ostream* os) {

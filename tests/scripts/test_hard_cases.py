@@ -43,6 +43,7 @@ class HardCasesTest(unittest.TestCase):
                 rows = {l.split("|")[1].strip(): l for l in f if l.startswith("| `")}
             done = rows["`dam_break_flat-0.0073-t0.05`"]
             self.assertIn("| completed |", done)
+            self.assertIn("**meets the targets**", done)
             self.assertIn("0.05 of 0.05 s", done)
             self.assertIn("800 → 800", done)
             # energy: the collapse's first 0.05 s lose a little (−0.15 %), they do not gain
@@ -50,8 +51,9 @@ class HardCasesTest(unittest.TestCase):
             self.assertLess(gain, 0.5)
             halted = rows["`dam_break_flat-0.0073-t0.2`"]
             self.assertIn("energy rose", halted)
+            self.assertIn("stopped with its cause", halted)
             self.assertIn("stop at +0.50 %", halted)
-            self.assertIn("| `lee_wet_dry` | – | not run |", rows["`lee_wet_dry`"])
+            self.assertIn("| `lee_wet_dry` | – | – | not run |", rows["`lee_wet_dry`"])
 
 
 if __name__ == "__main__":

@@ -260,10 +260,11 @@ void Solver::check_conservation() {
   auto t = timers_.scope("operators");
   const auto& pa = state_.particles;
   const auto& g = config_.guard;
+  // Every sub-step's budget term is measured from here on (kinetic_change).
+  kinetic_ = kinetic_energy(pa.kind, volume_, constants_.rho, pa.u, pa.v);
   if (energy_checked_) {
-    const double e =
-        kinetic_energy(pa.kind, volume_, constants_.rho, pa.u, pa.v) +
-        potential_energy(pa.kind, volume_, constants_.rho, constants_.g, bed_.y, energy_y_ref_);
+    const double e = kinetic_ + potential_energy(pa.kind, volume_, constants_.rho, constants_.g,
+                                                 bed_.y, energy_y_ref_);
     energy_gain_ = (e - energy_initial_) / energy_initial_;
     energy_gain_max_ = std::max(energy_gain_max_, energy_gain_);
   }
@@ -275,16 +276,15 @@ void Solver::check_conservation() {
     return os.str();
   };
   const auto warn = [&](bool& warned, const std::string& what) {
-    if (warned) return;
     warned = true;
     log_.line("warning: " + what);
     std::cerr << "bfsph-solve: warning at t = " << state_.time << " s: " << what << "\n";
   };
-  if (energy_checked_ && energy_gain_ > g.energy_warning)
+  if (!energy_warned_ && energy_checked_ && energy_gain_ > g.energy_warning)
     warn(energy_warned_, "kinetic + potential energy is " + percent(energy_gain_) +
                              " above its initial value (guard.energy_warning); " +
                              energy_budget_.describe() + " since this run started");
-  if (std::abs(density_drift_) > g.density_warning)
+  if (!density_warned_ && std::abs(density_drift_) > g.density_warning)
     warn(density_warned_, "the interior fluid density has drifted by " + percent(density_drift_) +
                               " (guard.density_warning)");
   if (energy_checked_ && energy_gain_ > g.energy_gain)
@@ -297,6 +297,13 @@ void Solver::check_conservation() {
     fail("the interior fluid density drifted by " + percent(density_drift_) +
              ", beyond guard.density_drift = " + percent(g.density_drift),
          -1, "conservation limit");
+}
+
+double Solver::kinetic_change(std::span<const double> u, std::span<const double> v) {
+  const double k = kinetic_energy(state_.particles.kind, volume_, constants_.rho, u, v);
+  const double change = k - kinetic_;
+  kinetic_ = k;
+  return change;
 }
 
 std::string Solver::conservation_line() const {
@@ -324,7 +331,6 @@ void Solver::predict(double dt) {
   auto& pa = state_.particles;
   u_old_ = pa.u;
   v_old_ = pa.v;
-  const double k_before = kinetic_energy(pa.kind, volume_, constants_.rho, pa.u, pa.v);
   predict_velocity(transformed_, {pa.kind, pa.u, pa.v, constants_.nu, dt}, lap_u_, lap_v_, u_star_,
                    v_star_);
   if (bed_roughness_ > 0) {
@@ -337,8 +343,7 @@ void Solver::predict(double dt) {
       v_star_[i] += dt * scratch_b_[i];
     }
   }
-  energy_budget_.viscosity +=
-      kinetic_energy(pa.kind, volume_, constants_.rho, u_star_, v_star_) - k_before;
+  energy_budget_.viscosity += kinetic_change(u_star_, v_star_);
   // Wall and dummy particles take the mirrored predicted velocity of their fluid neighbours, as in
   // the viscous term: with u* = 0 there, fluid sliding along the bed sees a no-slip wall, and at a
   // surge tip (wall ahead of and below the fluid, none above) the corrected gradient of that step
@@ -436,24 +441,19 @@ void Solver::correct(double dt) {
                            constants_.g,
                            dt,
                            config_.ppe.limit_extrema};
-  const double rho = constants_.rho;
-  const double k_star = kinetic_energy(pa.kind, volume_, rho, u_star_, v_star_);
   correct_velocity(transformed_, in, dpdx_, dpdy_, scratch_a_, scratch_b_, pa.u, pa.v);
-  const double k_corrected = kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v);
   // The move carries the new velocity's potential energy, ρVg v Δt: gravity's work cancels.
   energy_budget_.pressure +=
-      k_corrected - k_star +
-      potential_energy_change(pa.kind, volume_, rho, constants_.g * dt, pa.v, {}, {});
+      kinetic_change(pa.u, pa.v) +
+      potential_energy_change(pa.kind, volume_, constants_.rho, constants_.g * dt, pa.v, {}, {});
   bed_contacts_ +=
       bed_contact(pa.kind, state_.free_surface, pa.zeta, bed_.dh, 0.5 * constants_.dx, pa.u, pa.v);
-  energy_budget_.bed_contact += kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v) - k_corrected;
+  energy_budget_.bed_contact += kinetic_change(pa.u, pa.v);
 }
 
 void Solver::shift_and_move(double dt) {
   auto t = timers_.scope("shifting");
   auto& pa = state_.particles;
-  const double rho = constants_.rho;
-  const double k_unshifted = kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v);
   if (config_.shifting.enabled) {
     const ShiftingInputs in{pa.kind,
                             colour_volume_,
@@ -465,14 +465,13 @@ void Solver::shift_and_move(double dt) {
     particle_shifting(geometry_.gradient(), surface_, in, shift_xi_, shift_zeta_, pa.u, pa.v,
                       scratch_a_, scratch_b_, scratch_c_, scratch_d_);
   }
-  const double k_shifted = kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v);
-  energy_budget_.shifting +=
-      k_shifted - k_unshifted +
-      potential_energy_change(pa.kind, volume_, rho, constants_.g, shift_zeta_, bed_.dh, shift_xi_);
+  energy_budget_.shifting += kinetic_change(pa.u, pa.v) +
+                             potential_energy_change(pa.kind, volume_, constants_.rho, constants_.g,
+                                                     shift_zeta_, bed_.dh, shift_xi_);
   const auto moved = move_particles(pa.kind, bed_.dh, shift_xi_, shift_zeta_, constants_, dt, pa.xi,
                                     pa.zeta, pa.u, pa.v);
   wall_corrections_ += moved.wall_corrections;
-  energy_budget_.wall_clamp += kinetic_energy(pa.kind, volume_, rho, pa.u, pa.v) - k_shifted;
+  energy_budget_.wall_clamp += kinetic_change(pa.u, pa.v);
   if (moved.escaped >= 0) fail("particle left the domain: " + moved.escape_cause, moved.escaped);
 }
 

@@ -99,6 +99,11 @@ class Solver {
   double energy_gain_ = 0, energy_gain_max_ = 0, density_drift_ = 0;
   bool energy_warned_ = false, density_warned_ = false;
   EnergyBudget energy_budget_;
+  // The fluid's kinetic energy as the last sub-step left it (set at the start of each step, in
+  // check_conservation); kinetic_change measures (u, v) against it and moves it on, so each
+  // velocity field is summed once per step.
+  double kinetic_ = 0;
+  double kinetic_change(std::span<const double> u, std::span<const double> v);
   std::string conservation_line() const;
 
   // Work arrays, sized once.

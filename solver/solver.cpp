@@ -12,6 +12,7 @@
 
 #include "bfsph/error.hpp"
 #include "io/signals.hpp"
+#include "operators/adjoint_divergence.hpp"
 #include "scheme/bed_contact.hpp"
 #include "scheme/bed_friction.hpp"
 #include "scheme/blow_up_guard.hpp"
@@ -350,7 +351,11 @@ void Solver::predict(double dt) {
   // in u reads as ∂u/∂x < 0 — a spurious compression that drives the tip and ejects particles.
   wall_velocity(neighbours_, wall_extrapolation_, wall_side_, bed_.dh, constants_.no_slip, u_star_,
                 v_star_, constants_.lid_velocity);
-  transformed_.divergence(u_star_, v_star_, divergence_);
+  if (config_.ppe.divergence == "adjoint")
+    operators::adjoint_divergence(transformed_, geometry_.gradient().correction(), bed_.dh, volume_,
+                                  pa.kind, u_star_, v_star_, divergence_);
+  else
+    transformed_.divergence(u_star_, v_star_, divergence_);
 }
 
 void Solver::solve_pressure(double dt) {

@@ -147,6 +147,11 @@ const ParameterTable<PpeConfig>& ppe_table() {
                   {"compression", "interior", "both"},
                   "where alpha acts: on compression only; also on expansion away from the free "
                   "surface (no surface particle in the support); or on both everywhere")
+          .choice("divergence", &PpeConfig::divergence, "corrected", {"corrected", "adjoint"},
+                  "divergence of u* in the PPE source: the corrected one, or the negative "
+                  "adjoint of the corrector's gradient (the projection can then only remove "
+                  "kinetic energy, but it also brakes uniform motion where the support is cut: "
+                  "an experiment, see README 'Energy')")
           .boolean("clip_negative_pressure", &PpeConfig::clip_negative_pressure, true,
                    "set fluid p < 0 to 0 after each solve (MPS practice, Koshizuka & Oka 1996): "
                    "no tension pulls splashes apart; ignored in a closed domain")

@@ -58,6 +58,7 @@ struct PpeConfig {
   double tolerance = 1e-8;
   int max_iterations = 1000;
   std::string relaxation;  // compression | interior | both
+  std::string divergence;  // corrected | adjoint
   bool clip_negative_pressure = true;
   bool limit_extrema = true;
   double ilut_drop_tolerance = 1e-4;

@@ -312,8 +312,8 @@ std::string Solver::conservation_line() const {
   os << std::showpos << std::setprecision(3);
   if (energy_checked_)
     os << "energy " << 100 * energy_gain_ << " % of E(0) (max " << 100 * energy_gain_max_
-       << " %, E(0) = " << std::noshowpos << std::setprecision(6) << energy_initial_ << std::showpos
-       << std::setprecision(3) << " J/m), ";
+       << " % in this run, E(0) = " << std::noshowpos << std::setprecision(6) << energy_initial_
+       << std::showpos << std::setprecision(3) << " J/m), ";
   os << "interior density drift " << 100 * density_drift_
      << " %; energy budget of this run: " << energy_budget_.describe();
   return os.str();
@@ -332,8 +332,8 @@ void Solver::predict(double dt) {
   auto& pa = state_.particles;
   u_old_ = pa.u;
   v_old_ = pa.v;
-  predict_velocity(transformed_, {pa.kind, pa.u, pa.v, constants_.nu, dt}, lap_u_, lap_v_, u_star_,
-                   v_star_);
+  viscous_rows_limited_ += predict_velocity(transformed_, {pa.kind, pa.u, pa.v, constants_.nu, dt},
+                                            lap_u_, lap_v_, u_star_, v_star_);
   if (bed_roughness_ > 0) {
     std::fill(scratch_a_.begin(), scratch_a_.end(), 0.0);
     std::fill(scratch_b_.begin(), scratch_b_.end(), 0.0);
@@ -548,7 +548,8 @@ void Solver::finish(const std::string& status) {
      << static_cast<double>(state_.particles.size()) * steps_this_run_ /
             std::max(1e-9, summary.wall_seconds)
      << " particle-steps/s); wall corrections " << wall_corrections_ << ", bed contacts "
-     << bed_contacts_ << ", non-elliptic PPE rows given Morris weights " << ppe_rows_replaced_;
+     << bed_contacts_ << ", non-elliptic PPE rows given Morris weights " << ppe_rows_replaced_
+     << ", viscous rows limited " << viscous_rows_limited_;
   log_.line(os.str());
   log_.line(conservation_line());
   if (!options_.quiet) {

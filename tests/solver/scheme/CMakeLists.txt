@@ -11,6 +11,7 @@ bfsph_add_test(test_solver_scheme
   test_closed_domain_ppe.cpp
   test_corrector.cpp
   test_mechanical_energy.cpp
+  test_predictor.cpp
 )
 target_link_libraries(test_solver_scheme PRIVATE bfsph_solver)
 target_include_directories(test_solver_scheme PRIVATE

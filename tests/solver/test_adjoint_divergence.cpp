@@ -3,37 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
+#include "bed_scene.hpp"
 #include "operators/adjoint_divergence.hpp"
-#include "operators/sph2_geometry.hpp"
-#include "particle_lattice.hpp"
 
 namespace bfsph::operators {
 namespace {
 
-struct Cloud {
-  test::ParticleSet particles;
-  NeighbourList nl;
-  Sph2Geometry geometry;
-  TransformedOperators ops;
-  std::vector<double> dh, d2h;
+struct Cloud : BedScene {
   std::vector<std::int32_t> kind;
 
-  explicit Cloud(double jitter) {
-    const double dx = 1.0 / 30;
-    particles = test::make_lattice(30, 30, dx, jitter, 7);
-    nl.set_kernel(Kernel::from_spacing(dx));
-    nl.build(particles.xi, particles.zeta);
-    geometry.update(nl, particles.volume);
-    for (double x : particles.xi) {
-      dh.push_back(0.3 * std::cos(2 * std::numbers::pi * x));
-      d2h.push_back(-0.6 * std::numbers::pi * std::sin(2 * std::numbers::pi * x));
-    }
-    ops.update(geometry, dh, d2h);
+  explicit Cloud(double jitter) : BedScene(30, jitter, FirstDerivative::corrected_gradient) {
     // The two bottom rows play the wall: they carry pressure but no corrected velocity.
-    for (double z : particles.zeta) kind.push_back(z < 2 * dx ? 1 : 0);
+    for (double z : particles.zeta) kind.push_back(z < 2 * particles.dx ? 1 : 0);
   }
   std::vector<double> div(const std::vector<double>& u, const std::vector<double>& v) const {
     std::vector<double> d(u.size());

@@ -121,6 +121,14 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
         potential_energy(initial.kind, initial.volume, c.physics.rho, c.physics.g, y,
                          energy_y_ref_);
     energy_checked_ = energy_initial_ > 0 && !(c.geometry.lid && c.physics.lid_velocity != 0);
+    // No fluid can fall faster than from its highest point to the lowest bed; pressure-driven
+    // wall jets reach 2–3 times that (dam break: 6.5 m/s against 2.4 m/s). A particle far beyond
+    // is a splash the scheme invented, even while the energy sum still looks moderate.
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i)
+      if (initial.kind[i] == 0) top = std::max(top, y[i]);
+    const double fall = std::sqrt(std::max(0.0, 2 * c.physics.g * (top - energy_y_ref_)));
+    if (energy_checked_ && fall > 0) speed_limit_ = c.guard.speed_factor * fall;
   }
 }
 
@@ -498,6 +506,20 @@ void Solver::check_for_blow_up(double dt) {
   auto& pa = state_.particles;
   if (auto bad = first_non_finite(pa.kind, pa.u, pa.v, pa.p))
     fail("non-finite velocity or pressure", static_cast<std::int64_t>(*bad));
+  std::int64_t fastest = -1;
+  double top = 0;
+  for (std::size_t i = 0; i < pa.size() && speed_limit_ > 0; ++i) {
+    const double speed = std::hypot(pa.u[i], pa.v[i]);
+    if (pa.kind[i] == 0 && speed > top) top = speed, fastest = static_cast<std::int64_t>(i);
+  }
+  if (top > speed_limit_ && speed_limit_ > 0) {
+    std::ostringstream os;
+    os << "a fluid particle moves at " << top
+       << " m/s, beyond guard.speed_factor = " << config_.guard.speed_factor
+       << " times the free-fall speed (" << speed_limit_ / config_.guard.speed_factor
+       << " m/s): a splash the scheme invented";
+    fail(os.str(), fastest, "speed limit");
+  }
   if (state_.dt < config_.time.dt_min) {
     std::ostringstream os;
     os << "time step collapsed: the next dt = " << state_.dt

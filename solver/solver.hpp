@@ -96,6 +96,7 @@ class Solver {
   // Conservation (guard.*): E(0) of the seeding, its reference height, and this run's record.
   double energy_initial_ = 0, energy_y_ref_ = 0;
   bool energy_checked_ = true;  // false with a moving lid (it does work) or E(0) = 0
+  double speed_limit_ = 0;      // guard.speed_factor × free-fall speed; 0 = not checked
   double energy_gain_ = 0, energy_gain_max_ = 0, density_drift_ = 0;
   bool energy_warned_ = false, density_warned_ = false;
   EnergyBudget energy_budget_;

@@ -222,7 +222,11 @@ const ParameterTable<GuardConfig>& guard_table() {
                 "stop when the mean C/C0 - 1 of interior fluid particles (no surface particle "
                 "in the support) departs from 0 by more than this")
           .real("density_warning", &GuardConfig::density_warning, 0.01, 0.0, 1e6,
-                "note, once, a mean interior density drift above this");
+                "note, once, a mean interior density drift above this")
+          .real("speed_factor", &GuardConfig::speed_factor, 10.0, 0.0, 1e6,
+                "stop when a fluid particle moves faster than this times the free-fall speed "
+                "sqrt(2 g dy), dy from the lowest bed point to the highest initial water (wall "
+                "jets reach 2-3 times it; 0 = off; not checked with g = 0 or a moving lid)");
   return t;
 }
 

@@ -86,6 +86,7 @@ struct GuardConfig {
   double energy_warning = 0.01;   // note once: (E - E0)/E0 above this
   double density_drift = 0.1;     // stop: |mean interior C/C0 - 1| above this
   double density_warning = 0.01;  // note once
+  double speed_factor = 10;       // stop: a fluid speed above this times sqrt(2 g dy)
 };
 
 // One initial water region: a polygon, or a still-water level over an x-interval.

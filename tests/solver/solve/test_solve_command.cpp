@@ -448,6 +448,28 @@ TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {
   EXPECT_NE(r.output.find("the scheme is adding energy (pressure"), std::string::npos) << r.output;
 }
 
+TEST(SolveCommand, ASplashFasterThanTheSpeedGuardIsNamed) {
+  // Free fall from the top particle (0.288 m) is 2.38 m/s, so the default limit is 23.8 m/s; a
+  // particle sent off at 40 m/s must stop the run by name even with the energy guard opened.
+  testing::TempDir dir;
+  auto sets = tiny_dam_break;
+  sets.push_back("guard.energy_gain=1000");
+  const auto out = rigged_case(dir, sets, [](CaseData&) {});
+  ASSERT_EQ(solve(out, "--quiet --threads 1 --max-steps 2").status, 0);
+  auto state = read_checkpoint(checkpoint_path(out));
+  std::size_t splash = 0;
+  while (state.particles.kind[splash] != 0) ++splash;
+  state.particles.v[splash] = 40.0;
+  write_checkpoint(out, state, read_checkpoint_log(checkpoint_path(out)));
+  const auto r = solve(out, "--quiet --threads 1 --restart");
+  expect_failed_run(out, r, "beyond guard.speed_factor");
+  EXPECT_NE(r.output.find("speed limit at step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("free-fall speed (2.37"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("particle id " + std::to_string(state.particles.id[splash]) + " "),
+            std::string::npos)
+      << r.output;
+}
+
 // ---- 5. bad inputs -----------------------------------------------------------------------------
 
 TEST(SolveCommand, FolderWithoutCaseFileIsAnInputError) {

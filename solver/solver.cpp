@@ -506,19 +506,16 @@ void Solver::check_for_blow_up(double dt) {
   auto& pa = state_.particles;
   if (auto bad = first_non_finite(pa.kind, pa.u, pa.v, pa.p))
     fail("non-finite velocity or pressure", static_cast<std::int64_t>(*bad));
-  std::int64_t fastest = -1;
-  double top = 0;
-  for (std::size_t i = 0; i < pa.size() && speed_limit_ > 0; ++i) {
-    const double speed = std::hypot(pa.u[i], pa.v[i]);
-    if (pa.kind[i] == 0 && speed > top) top = speed, fastest = static_cast<std::int64_t>(i);
-  }
-  if (top > speed_limit_ && speed_limit_ > 0) {
+  const auto fastest =
+      speed_limit_ > 0 ? fastest_fluid_particle(pa.kind, pa.u, pa.v) : std::nullopt;
+  const double speed = fastest ? std::hypot(pa.u[*fastest], pa.v[*fastest]) : 0.0;
+  if (speed > speed_limit_ && fastest) {
     std::ostringstream os;
-    os << "a fluid particle moves at " << top
+    os << "a fluid particle moves at " << speed
        << " m/s, beyond guard.speed_factor = " << config_.guard.speed_factor
        << " times the free-fall speed (" << speed_limit_ / config_.guard.speed_factor
        << " m/s): a splash the scheme invented";
-    fail(os.str(), fastest, "speed limit");
+    fail(os.str(), static_cast<std::int64_t>(*fastest), "speed limit");
   }
   if (state_.dt < config_.time.dt_min) {
     std::ostringstream os;

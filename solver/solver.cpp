@@ -599,7 +599,7 @@ void Solver::log_neighbourhood(std::size_t i) {
   log_.line("neighbourhood of the failing particle (offsets x_j - x_i in the last step):");
   row(i, 0, 0);
   for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k)
-    row(static_cast<std::size_t>(nb[k]), neighbours_.xi_ij()[k], neighbours_.zeta_ij()[k]);
+    row(static_cast<std::size_t>(nb[k]), neighbours_.xi_ij(i, k), neighbours_.zeta_ij(i, k));
 }
 
 void Solver::fail(const std::string& cause, std::int64_t particle, const char* what) {

@@ -19,15 +19,15 @@ void adjoint_divergence(const TransformedOperators& ops,
   const auto offsets = nl.offsets();
   const auto neighbours = nl.neighbours();
   const auto dw_xi = nl.dw_xi_ij(), dw_zeta = nl.dw_zeta_ij();
-  const auto a_x = ops.gradient_x_ij(), a_y = ops.gradient_y_ij();
   const auto ni = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < ni; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double sum_x = 0.0, sum_y = 0.0, inflow = 0.0;
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      sum_x += a_x[k];
-      sum_y += a_y[k];
+      const auto a_ij = ops.gradient_ij(i, k);
+      sum_x += a_ij[0];
+      sum_y += a_ij[1];
       const auto j = static_cast<std::size_t>(neighbours[k]);
       if (kind[j] != 0) continue;
       // j's weight towards i is V_i J_j L_j ∇w_ji with ∇w_ji = −∇w_ij: the pair is read from i's

@@ -22,7 +22,6 @@ void CorrectedGradient::compute(const NeighbourList& nl, std::span<const double>
 
   const auto offsets = nl.offsets();
   const auto neighbours = nl.neighbours();
-  const auto xi_ij = nl.xi_ij(), zeta_ij = nl.zeta_ij();
   const auto dw_xi = nl.dw_xi_ij(), dw_zeta = nl.dw_zeta_ij();
   std::size_t fallbacks = 0;
   const auto ni = static_cast<std::int64_t>(n);
@@ -31,10 +30,12 @@ void CorrectedGradient::compute(const NeighbourList& nl, std::span<const double>
     Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();  // Σ_j V_j ∇w_ij r_ijᵀ
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const double v = volume[neighbours[k]];
-      moment(0, 0) += v * dw_xi[k] * xi_ij[k];
-      moment(0, 1) += v * dw_xi[k] * zeta_ij[k];
-      moment(1, 0) += v * dw_zeta[k] * xi_ij[k];
-      moment(1, 1) += v * dw_zeta[k] * zeta_ij[k];
+      const auto ik = static_cast<std::size_t>(i);
+      const double xi_ij = nl.xi_ij(ik, k), zeta_ij = nl.zeta_ij(ik, k);
+      moment(0, 0) += v * dw_xi[k] * xi_ij;
+      moment(0, 1) += v * dw_xi[k] * zeta_ij;
+      moment(1, 0) += v * dw_zeta[k] * xi_ij;
+      moment(1, 1) += v * dw_zeta[k] * zeta_ij;
     }
     Eigen::Matrix2d l = Eigen::Matrix2d::Identity();
     const double condition = invert_with_condition<2>(moment, l);

@@ -15,13 +15,15 @@ void MorrisLaplacian::compute(const NeighbourList& nl, std::span<const double> v
   nl_ = &nl;
   weight_ij_.resize(nl.pair_count());
   const auto neighbours = nl.neighbours();
-  const auto xi_ij = nl.xi_ij(), zeta_ij = nl.zeta_ij(), distance_ij = nl.distance_ij();
   const auto dw_xi = nl.dw_xi_ij(), dw_zeta = nl.dw_zeta_ij();
-  const auto pairs = static_cast<std::int64_t>(nl.pair_count());
+  const auto n = static_cast<std::int64_t>(nl.particle_count());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t k = 0; k < pairs; ++k)
-    weight_ij_[k] = morris_weight_ij(volume[neighbours[k]], xi_ij[k], zeta_ij[k], distance_ij[k],
-                                     dw_xi[k], dw_zeta[k]);
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
+      weight_ij_[k] = morris_weight_ij(volume[neighbours[k]], nl.xi_ij(i, k), nl.zeta_ij(i, k),
+                                       nl.distance_ij(i, k), dw_xi[k], dw_zeta[k]);
+  }
 }
 
 void MorrisLaplacian::apply(std::span<const double> phi, std::span<double> laplacian) const {

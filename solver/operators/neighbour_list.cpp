@@ -1,4 +1,4 @@
-// S_i = { j ≠ i : |r_j − r_i| < support }, with r_ij = r_j − r_i, |r_ij| and ∇w_ij cached per pair.
+// S_i = { j ≠ i : |r_j − r_i| < support }, with ∇w_ij cached per pair and r_ij = r_j − r_i, |r_ij|.
 // Cell-linked list (Hockney & Eastwood 1988) in the computational plane (ξ, ζ), DESIGN.md §2.
 #include "operators/neighbour_list.hpp"
 
@@ -24,6 +24,10 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
     throw std::invalid_argument("NeighbourList::build: too many particles for 32-bit indices");
   resize_counted(offsets_, n + 1);
   offsets_[0] = 0;
+  resize_counted(xi_, n);
+  resize_counted(zeta_, n);
+  std::copy(xi.begin(), xi.end(), xi_.begin());
+  std::copy(zeta.begin(), zeta.end(), zeta_.begin());
   if (n == 0) return;
 
   double xi_min = xi[0], xi_max = xi[0], zeta_min = zeta[0], zeta_max = zeta[0];
@@ -102,9 +106,6 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
 
   const std::size_t pairs = offsets_[n];
   resize_counted(neighbours_, pairs);
-  resize_counted(xi_ij_, pairs);
-  resize_counted(zeta_ij_, pairs);
-  resize_counted(distance_ij_, pairs);
   resize_counted(dw_xi_ij_, pairs);
   resize_counted(dw_zeta_ij_, pairs);
 
@@ -113,12 +114,8 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
   for (std::int64_t ii = 0; ii < ni; ++ii) {
     std::size_t k = offsets_[ii];
     for_each_neighbour(static_cast<std::size_t>(ii),
-                       [&](std::int32_t j, double dx, double dz, double r2) {
-                         const double r = std::sqrt(r2);
+                       [&](std::int32_t j, double dx, double dz, double) {
                          neighbours_[k] = j;
-                         xi_ij_[k] = dx;
-                         zeta_ij_[k] = dz;
-                         distance_ij_[k] = r;
                          const auto dw = kernel.gradient_ij(dx, dz);
                          dw_xi_ij_[k] = dw[0];
                          dw_zeta_ij_[k] = dw[1];

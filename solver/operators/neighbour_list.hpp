@@ -1,7 +1,8 @@
-// S_i = { j ≠ i : |r_j − r_i| < support }, with r_ij = r_j − r_i, |r_ij| and ∇w_ij cached per pair.
+// S_i = { j ≠ i : |r_j − r_i| < support }, with ∇w_ij cached per pair and r_ij = r_j − r_i, |r_ij|.
 // Cell-linked list (Hockney & Eastwood 1988) in the computational plane (ξ, ζ), DESIGN.md §2.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -34,9 +35,15 @@ class NeighbourList {
 
   std::span<const std::size_t> offsets() const { return offsets_; }
   std::span<const std::int32_t> neighbours() const { return neighbours_; }
-  std::span<const double> xi_ij() const { return xi_ij_; }
-  std::span<const double> zeta_ij() const { return zeta_ij_; }
-  std::span<const double> distance_ij() const { return distance_ij_; }
+  // r_ij = r_j − r_i and |r_ij| of particle i's neighbour entry k, from the positions of the last
+  // build (kept: 16 bytes per particle where three arrays per pair cost 24 bytes per pair); the
+  // same arithmetic as the search's, so the same values to the bit.
+  double xi_ij(std::size_t i, std::size_t k) const { return xi_[neighbours_[k]] - xi_[i]; }
+  double zeta_ij(std::size_t i, std::size_t k) const { return zeta_[neighbours_[k]] - zeta_[i]; }
+  double distance_ij(std::size_t i, std::size_t k) const {
+    const double dx = xi_ij(i, k), dz = zeta_ij(i, k);
+    return std::sqrt(dx * dx + dz * dz);
+  }
   std::span<const double> dw_xi_ij() const { return dw_xi_ij_; }
   std::span<const double> dw_zeta_ij() const { return dw_zeta_ij_; }
 
@@ -50,7 +57,8 @@ class NeighbourList {
   Kernel kernel_;
   std::vector<std::size_t> offsets_;
   std::vector<std::int32_t> neighbours_;
-  std::vector<double> xi_ij_, zeta_ij_, distance_ij_, dw_xi_ij_, dw_zeta_ij_;
+  std::vector<double> xi_, zeta_;  // positions at the last build
+  std::vector<double> dw_xi_ij_, dw_zeta_ij_;
 
   // Cell-sorted copies of the positions: the inner search loop then reads contiguous memory.
   std::vector<std::size_t> cell_of_, cell_start_;

@@ -1,4 +1,4 @@
-// Per step: L_i, g_ij = V_j L_i ∇w_ij, M_i⁻¹ and the SPH(2) weights, computed once, shared by all.
+// Per step: L_i, g_ij = V_j L_i ∇w_ij and M_i⁻¹ (SPH(2)), computed once, shared by all.
 // The precomputation behind Fujioka, Tsuji, Mitsume & Asai eqs. (10)–(17) (DESIGN.md §3).
 #include "operators/sph2_geometry.hpp"
 

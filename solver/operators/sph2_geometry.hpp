@@ -1,4 +1,4 @@
-// Per step: L_i, g_ij = V_j L_i ∇w_ij, M_i⁻¹ and the SPH(2) weights, computed once, shared by all.
+// Per step: L_i, g_ij = V_j L_i ∇w_ij and M_i⁻¹ (SPH(2)), computed once, shared by all.
 // The precomputation behind Fujioka, Tsuji, Mitsume & Asai eqs. (10)–(17) (DESIGN.md §3).
 #pragma once
 
@@ -24,6 +24,18 @@ struct FallbackCounts {
 
 class Sph2Geometry {
  public:
+  Sph2Geometry() = default;
+  // A copy's SPH(2) part reads the copy's own corrected-gradient weights.
+  Sph2Geometry(const Sph2Geometry& other) : gradient_(other.gradient_), second_(other.second_) {
+    second_.rebind(gradient_);
+  }
+  Sph2Geometry& operator=(const Sph2Geometry& other) {
+    gradient_ = other.gradient_;
+    second_ = other.second_;
+    second_.rebind(gradient_);
+    return *this;
+  }
+
   // Recomputes everything for the current list and volumes, reusing buffers. nl must outlive
   // this object (it is referenced, not copied; copying a geometry is safe).
   void update(const NeighbourList& nl, std::span<const double> volume,

@@ -6,9 +6,18 @@
 
 #include "operators/matrix_condition.hpp"
 #include "operators/morris_laplacian.hpp"
-#include "operators/stencil.hpp"
 
 namespace bfsph::operators {
+
+namespace {
+
+// V_j F_ij = r_ij·(V_j ∇̃w_ij)/|r_ij|⁴; coincident pairs carry no curvature information.
+double volume_f(double xi_ij, double zeta_ij, double distance_ij, double g_xi, double g_zeta) {
+  const double r2 = distance_ij * distance_ij;
+  return r2 > 0.0 ? (xi_ij * g_xi + zeta_ij * g_zeta) / (r2 * r2) : 0.0;
+}
+
+}  // namespace
 
 void Sph2SecondDerivatives::compute(const CorrectedGradient& gradient,
                                     std::span<const double> volume,
@@ -18,27 +27,16 @@ void Sph2SecondDerivatives::compute(const CorrectedGradient& gradient,
   if (volume.size() != n)
     throw std::invalid_argument("Sph2SecondDerivatives: volume size mismatch");
   nl_ = &nl;
-  const std::size_t pairs = nl.pair_count();
-  weight_xixi_ij_.resize(pairs);
-  weight_zetazeta_ij_.resize(pairs);
-  weight_xizeta_ij_.resize(pairs);
-  gradient2_xi_ij_.resize(pairs);
-  gradient2_zeta_ij_.resize(pairs);
+  gradient_ = &gradient;
+  volume_.assign(volume.begin(), volume.end());
   inverse_moment_.resize(n);
+  b_.resize(n);
+  c_.resize(n);
   condition_.resize(n);
   fallback_.resize(n);
 
   const auto offsets = nl.offsets();
-  const auto neighbours = nl.neighbours();
-  const auto xi_ij = nl.xi_ij(), zeta_ij = nl.zeta_ij(), distance_ij = nl.distance_ij();
-  const auto dw_xi = nl.dw_xi_ij(), dw_zeta = nl.dw_zeta_ij();
   const auto g_xi = gradient.weight_xi_ij(), g_zeta = gradient.weight_zeta_ij();
-
-  // V_j F_ij = r_ij·(V_j ∇̃w_ij)/|r_ij|⁴; coincident pairs carry no curvature information.
-  const auto volume_f = [&](std::size_t k) {
-    const double r2 = distance_ij[k] * distance_ij[k];
-    return r2 > 0.0 ? (xi_ij[k] * g_xi[k] + zeta_ij[k] * g_zeta[k]) / (r2 * r2) : 0.0;
-  };
 
   std::size_t fallbacks = 0;
   const auto ni = static_cast<std::int64_t>(n);
@@ -48,10 +46,12 @@ void Sph2SecondDerivatives::compute(const CorrectedGradient& gradient,
     Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();  // B_i
     Eigen::Matrix<double, 3, 2> c = Eigen::Matrix<double, 3, 2>::Zero();  // C_i
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const Eigen::Vector3d q(xi_ij[k] * xi_ij[k], zeta_ij[k] * zeta_ij[k], xi_ij[k] * zeta_ij[k]);
-      const Eigen::RowVector2d r(xi_ij[k], zeta_ij[k]);
+      const auto ik = static_cast<std::size_t>(i);
+      const double xi_ij = nl.xi_ij(ik, k), zeta_ij = nl.zeta_ij(ik, k);
+      const Eigen::Vector3d q(xi_ij * xi_ij, zeta_ij * zeta_ij, xi_ij * zeta_ij);
+      const Eigen::RowVector2d r(xi_ij, zeta_ij);
       const Eigen::RowVector2d g(g_xi[k], g_zeta[k]);
-      const double vf = volume_f(k);
+      const double vf = volume_f(xi_ij, zeta_ij, nl.distance_ij(ik, k), g_xi[k], g_zeta[k]);
       q_moment.noalias() += (vf * q) * q.transpose();
       b.noalias() += (vf * q) * r;
       c.noalias() += q * g;
@@ -63,36 +63,33 @@ void Sph2SecondDerivatives::compute(const CorrectedGradient& gradient,
     condition_[i] = condition;
     fallback_[i] = degenerate ? 1 : 0;
     fallbacks += degenerate ? 1 : 0;
-    if (degenerate) {
-      inverse_moment_[i].setZero();
-      for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const double half_morris =
-            0.5 * morris_weight_ij(volume[neighbours[k]], xi_ij[k], zeta_ij[k], distance_ij[k],
-                                   dw_xi[k], dw_zeta[k]);
-        weight_xixi_ij_[k] = half_morris;
-        weight_zetazeta_ij_[k] = half_morris;
-        weight_xizeta_ij_[k] = 0.0;
-        gradient2_xi_ij_[k] = g_xi[k];
-        gradient2_zeta_ij_[k] = g_zeta[k];
-      }
-      continue;
-    }
+    if (degenerate) m_inverse.setZero();
     inverse_moment_[i] = m_inverse;
-    const Eigen::Matrix3d two_m_inverse = 2.0 * m_inverse;
-    const Eigen::Matrix<double, 2, 3> half_c_t = 0.5 * c.transpose();
-    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const Eigen::Vector3d q(xi_ij[k] * xi_ij[k], zeta_ij[k] * zeta_ij[k], xi_ij[k] * zeta_ij[k]);
-      const Eigen::Vector2d g(g_xi[k], g_zeta[k]);
-      const Eigen::Vector3d s = two_m_inverse * (volume_f(k) * q - b * g);
-      weight_xixi_ij_[k] = s[0];
-      weight_zetazeta_ij_[k] = s[1];
-      weight_xizeta_ij_[k] = 0.5 * s[2];
-      const Eigen::Vector2d g2 = g - half_c_t * s;
-      gradient2_xi_ij_[k] = g2[0];
-      gradient2_zeta_ij_[k] = g2[1];
-    }
+    b_[i] = b;
+    c_[i] = c;
   }
   fallback_count_ = fallbacks;
+}
+
+Sph2PairWeights Sph2SecondDerivatives::weights_ij(std::size_t i, std::size_t k) const {
+  const NeighbourList& nl = *nl_;
+  const double xi_ij = nl.xi_ij(i, k), zeta_ij = nl.zeta_ij(i, k),
+               distance_ij = nl.distance_ij(i, k);
+  const double g_xi = gradient_->weight_xi_ij()[k], g_zeta = gradient_->weight_zeta_ij()[k];
+  if (fallback_[i]) {
+    const double half_morris =
+        0.5 * morris_weight_ij(volume_[static_cast<std::size_t>(nl.neighbours()[k])], xi_ij,
+                               zeta_ij, distance_ij, nl.dw_xi_ij()[k], nl.dw_zeta_ij()[k]);
+    return {half_morris, half_morris, 0.0, g_xi, g_zeta};
+  }
+  const Eigen::Matrix3d two_m_inverse = 2.0 * inverse_moment_[i];
+  const Eigen::Matrix<double, 2, 3> half_c_t = 0.5 * c_[i].transpose();
+  const Eigen::Vector3d q(xi_ij * xi_ij, zeta_ij * zeta_ij, xi_ij * zeta_ij);
+  const Eigen::Vector2d g(g_xi, g_zeta);
+  const Eigen::Vector3d s =
+      two_m_inverse * (volume_f(xi_ij, zeta_ij, distance_ij, g_xi, g_zeta) * q - b_[i] * g);
+  const Eigen::Vector2d g2 = g - half_c_t * s;
+  return {s[0], s[1], 0.5 * s[2], g2[0], g2[1]};
 }
 
 void Sph2SecondDerivatives::apply(std::span<const double> phi, std::span<double> phi_xixi,
@@ -100,16 +97,50 @@ void Sph2SecondDerivatives::apply(std::span<const double> phi, std::span<double>
                                   std::span<double> phi_xizeta) const {
   if (nl_ == nullptr) throw std::logic_error("Sph2SecondDerivatives::apply before compute");
   const NeighbourList& nl = neighbour_list();
-  apply_stencil(nl, weight_xixi_ij_, phi, phi_xixi);
-  apply_stencil(nl, weight_zetazeta_ij_, phi, phi_zetazeta);
-  apply_stencil(nl, weight_xizeta_ij_, phi, phi_xizeta);
+  const std::size_t n = nl.particle_count();
+  if (phi.size() != n || phi_xixi.size() != n || phi_zetazeta.size() != n || phi_xizeta.size() != n)
+    throw std::invalid_argument("Sph2SecondDerivatives::apply: size mismatch");
+  const auto neighbours = nl.neighbours();
+  const auto ni = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < ni; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double xx = 0.0, zz = 0.0, xz = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const Sph2PairWeights w = weights_ij(i, k);
+      const double d = phi[neighbours[k]] - phi[i];
+      xx += w.xixi * d;
+      zz += w.zetazeta * d;
+      xz += w.xizeta * d;
+    }
+    phi_xixi[i] = xx;
+    phi_zetazeta[i] = zz;
+    phi_xizeta[i] = xz;
+  }
 }
 
 void Sph2SecondDerivatives::apply_gradient2(std::span<const double> phi, std::span<double> dphi_dxi,
                                             std::span<double> dphi_dzeta) const {
   if (nl_ == nullptr) throw std::logic_error("Sph2SecondDerivatives::apply before compute");
-  apply_stencil(neighbour_list(), gradient2_xi_ij_, phi, dphi_dxi);
-  apply_stencil(neighbour_list(), gradient2_zeta_ij_, phi, dphi_dzeta);
+  const NeighbourList& nl = neighbour_list();
+  const std::size_t n = nl.particle_count();
+  if (phi.size() != n || dphi_dxi.size() != n || dphi_dzeta.size() != n)
+    throw std::invalid_argument("Sph2SecondDerivatives::apply_gradient2: size mismatch");
+  const auto neighbours = nl.neighbours();
+  const auto ni = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < ni; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double gx = 0.0, gz = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const Sph2PairWeights w = weights_ij(i, k);
+      const double d = phi[neighbours[k]] - phi[i];
+      gx += w.gradient2_xi * d;
+      gz += w.gradient2_zeta * d;
+    }
+    dphi_dxi[i] = gx;
+    dphi_dzeta[i] = gz;
+  }
 }
 
 }  // namespace bfsph::operators

@@ -37,19 +37,28 @@ struct Sph2Parameters {
 // on the left of eq. 12), so ∇φ_i = ⟨∇φ⟩_i − ½ C_iᵀ d_i is exact for quadratics on any
 // non-degenerate particle set ("second-order gradient", weights g_ik − ½ C_iᵀ s_ik). The paper
 // uses the corrected gradient; this one is offered for the transformed operators.
+//
+// Only the per-particle moments (M_i⁻¹, B_i, C_i) are stored; a pair's weights are evaluated
+// from them when read. Every consumer reads them once per step (the solver only to combine the
+// transformed Laplacian), so storing five arrays per pair (40 bytes) bought nothing but memory
+// traffic. The evaluation repeats the same arithmetic, so the weights are the same to the bit.
+struct Sph2PairWeights {
+  double xixi, zetazeta, xizeta;        // s^ξξ_ik, s^ζζ_ik and the weight of φ_ξζ itself
+  double gradient2_xi, gradient2_zeta;  // the second-order gradient's g_ik − ½ C_iᵀ s_ik
+};
+
 class Sph2SecondDerivatives {
  public:
-  // Uses gradient's neighbour list and weights; the list must outlive this object (it is
-  // referenced, so copies of this object stay valid).
+  // Uses gradient's neighbour list and weights, which are referenced (not copied): both must
+  // outlive this object and stay unchanged while it is read (Sph2Geometry keeps them together).
   void compute(const CorrectedGradient& gradient, std::span<const double> volume,
                const Sph2Parameters& parameters = {});
+  // Points at another copy of the same corrected gradient (used when a geometry is copied).
+  void rebind(const CorrectedGradient& gradient) { gradient_ = &gradient; }
 
   const NeighbourList& neighbour_list() const { return *nl_; }
-  std::span<const double> weight_xixi_ij() const { return weight_xixi_ij_; }
-  std::span<const double> weight_zetazeta_ij() const { return weight_zetazeta_ij_; }
-  std::span<const double> weight_xizeta_ij() const { return weight_xizeta_ij_; }  // of φ_ξζ itself
-  std::span<const double> gradient2_xi_ij() const { return gradient2_xi_ij_; }
-  std::span<const double> gradient2_zeta_ij() const { return gradient2_zeta_ij_; }
+  // The weights of particle i's neighbour entry k (nl.begin(i) <= k < nl.end(i)).
+  Sph2PairWeights weights_ij(std::size_t i, std::size_t k) const;
   std::span<const Eigen::Matrix3d> inverse_moment() const { return inverse_moment_; }  // M_i⁻¹
   std::span<const double> condition() const { return condition_; }                     // κ₁(M_i)
   std::span<const std::uint8_t> fallback() const { return fallback_; }  // 1: Morris split used
@@ -63,9 +72,10 @@ class Sph2SecondDerivatives {
 
  private:
   const NeighbourList* nl_ = nullptr;
-  std::vector<double> weight_xixi_ij_, weight_zetazeta_ij_, weight_xizeta_ij_;
-  std::vector<double> gradient2_xi_ij_, gradient2_zeta_ij_, condition_;
+  const CorrectedGradient* gradient_ = nullptr;
+  std::vector<double> volume_, condition_;
   std::vector<Eigen::Matrix3d> inverse_moment_;
+  std::vector<Eigen::Matrix<double, 3, 2>> b_, c_;  // B_i, C_i
   std::vector<std::uint8_t> fallback_;
   std::size_t fallback_count_ = 0;
 };

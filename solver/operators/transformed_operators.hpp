@@ -2,6 +2,8 @@
 // Bottom-fitted transformation ξ = x, ζ = y − h(x): Fujioka, Tsuji, Mitsume & Asai, eqs. (3)–(8).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -19,14 +21,20 @@ enum class FirstDerivative {
 //   gradient  a^x_ij = g^ξ_ij − h′_i g^ζ_ij, a^y_ij = g^ζ_ij (the divergence uses the same pair);
 //   Laplacian a_ij = −h″_i g^ζ_ij + s^ξξ_ij − 2h′_i s^ξζ_ij + (1 + h′_i²) s^ζζ_ij,
 // so the PPE row of particle i is {a_ij} off the diagonal and −Σ_j a_ij on it (non-symmetric).
+// Only the Laplacian is stored per pair: the gradient pair is two products away from the
+// first-derivative weights, which are stored anyway, so keeping it too would cost 16 bytes per
+// pair of memory and bandwidth for nothing (the values are the same to the bit).
 class TransformedOperators {
  public:
-  // dh, d2h: h′ and h″ at each particle's ξ. Only the neighbour list is referenced afterwards.
+  // dh, d2h: h′ and h″ at each particle's ξ (copied). The neighbour list and the geometry's
+  // corrected-gradient weights are referenced afterwards: keep the geometry unchanged meanwhile.
   void update(const Sph2Geometry& geometry, std::span<const double> dh, std::span<const double> d2h,
               FirstDerivative first = FirstDerivative::corrected_gradient);
 
-  std::span<const double> gradient_x_ij() const { return gradient_x_view_; }
-  std::span<const double> gradient_y_ij() const { return gradient_y_view_; }
+  // (a^x_ij, a^y_ij) of particle i's neighbour entry k (nl.begin(i) <= k < nl.end(i)).
+  std::array<double, 2> gradient_ij(std::size_t i, std::size_t k) const {
+    return {g_xi_[k] - dh_[i] * g_zeta_[k], g_zeta_[k]};
+  }
   // True when h′ = h″ = 0 at every particle: the gradient is the computational-plane one itself.
   bool flat() const { return flat_; }
   std::span<const double> laplacian_ij() const { return laplacian_ij_; }
@@ -45,8 +53,10 @@ class TransformedOperators {
 
  private:
   const NeighbourList* nl_ = nullptr;
-  std::vector<double> gradient_x_ij_, gradient_y_ij_, laplacian_ij_;
-  std::span<const double> gradient_x_view_, gradient_y_view_;
+  std::vector<double> dh_, laplacian_ij_;
+  // The first-derivative weights g_ij: the corrected gradient's, or (second order) copies here.
+  std::vector<double> gradient2_xi_ij_, gradient2_zeta_ij_;
+  std::span<const double> g_xi_, g_zeta_;
   bool flat_ = false;
 };
 

@@ -62,9 +62,9 @@ std::size_t assemble_ppe(const operators::NeighbourList& nl, std::span<const dou
     if (fluid && !dirichlet && diagonal >= 0 && !in.volume.empty()) {
       diagonal = 0;
       for (std::size_t k = nl.begin(i), q = row; k < nl.end(i); ++k, ++q) {
-        values[q] = operators::morris_weight_ij(in.volume[static_cast<std::size_t>(nb[k])],
-                                                nl.xi_ij()[k], nl.zeta_ij()[k], nl.distance_ij()[k],
-                                                nl.dw_xi_ij()[k], nl.dw_zeta_ij()[k]);
+        values[q] = operators::morris_weight_ij(
+            in.volume[static_cast<std::size_t>(nb[k])], nl.xi_ij(i, k), nl.zeta_ij(i, k),
+            nl.distance_ij(i, k), nl.dw_xi_ij()[k], nl.dw_zeta_ij()[k]);
         diagonal -= values[q];
       }
       ++replaced;

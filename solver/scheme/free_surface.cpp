@@ -17,8 +17,8 @@ double largest_gap(const operators::NeighbourList& nl, std::span<const double> v
   const auto nb = nl.neighbours();
   angles.clear();
   for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
-    if (volume[static_cast<std::size_t>(nb[k])] > 0 && nl.distance_ij()[k] > 0)
-      angles.push_back(std::atan2(nl.zeta_ij()[k], nl.xi_ij()[k]));
+    if (volume[static_cast<std::size_t>(nb[k])] > 0 && nl.distance_ij(i, k) > 0)
+      angles.push_back(std::atan2(nl.zeta_ij(i, k), nl.xi_ij(i, k)));
   if (angles.empty()) return 2 * M_PI;
   std::sort(angles.begin(), angles.end());
   double gap = angles.front() + 2 * M_PI - angles.back();
@@ -42,7 +42,6 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
   out.flag.assign(n, 0);
   out.depth.assign(n, 0.0);
   const auto nb = nl.neighbours();
-  const auto xi_ij = nl.xi_ij(), zeta_ij = nl.zeta_ij();
   const auto dw_xi = nl.dw_xi_ij(), dw_zeta = nl.dw_zeta_ij();
   std::size_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
@@ -51,7 +50,7 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
     double div = 0, c_xi = 0, c_zeta = 0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
       const double v = volume[static_cast<std::size_t>(nb[k])];
-      div += v * (xi_ij[k] * dw_xi[k] + zeta_ij[k] * dw_zeta[k]);
+      div += v * (nl.xi_ij(i, k) * dw_xi[k] + nl.zeta_ij(i, k) * dw_zeta[k]);
       c_xi += v * dw_xi[k];
       c_zeta += v * dw_zeta[k];
     }
@@ -94,10 +93,12 @@ void detect_free_surface(const operators::NeighbourList& nl, std::span<const dou
         // A candidate farther than 1.5 dx does not shield i: a surface layer that has peeled off
         // would otherwise hide the layer facing the gap, which then got no Dirichlet value and
         // carried an odd-even pressure noise (dam break, L/dx = 40, t ≈ 0.2 s).
-        if (out.candidate[j] && nl.distance_ij()[k] > shield) continue;
-        const double along = xi_ij[k] * nx + zeta_ij[k] * nz;
-        const double across = -xi_ij[k] * nz + zeta_ij[k] * nx;
-        if (nl.distance_ij()[k] >= reach)
+        const double xi_ij = nl.xi_ij(i, k), zeta_ij = nl.zeta_ij(i, k);
+        const double distance_ij = nl.distance_ij(i, k);
+        if (out.candidate[j] && distance_ij > shield) continue;
+        const double along = xi_ij * nx + zeta_ij * nz;
+        const double across = -xi_ij * nz + zeta_ij * nx;
+        if (distance_ij >= reach)
           blocked = std::hypot(across, along - h) < h;
         else
           blocked = std::abs(across) + std::abs(along - h) < h;

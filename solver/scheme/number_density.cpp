@@ -8,14 +8,13 @@ void number_density(const operators::NeighbourList& nl, std::span<const double> 
                     std::span<double> c) {
   const auto n = nl.particle_count();
   const auto nb = nl.neighbours();
-  const auto distance = nl.distance_ij();
   const auto& kernel = nl.kernel();
   const double w0 = kernel.value(0.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double sum = volume[i] * w0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
-      sum += volume[static_cast<std::size_t>(nb[k])] * kernel.value(distance[k]);
+      sum += volume[static_cast<std::size_t>(nb[k])] * kernel.value(nl.distance_ij(i, k));
     c[i] = sum;
   }
 }

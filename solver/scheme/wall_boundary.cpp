@@ -28,18 +28,17 @@ void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std:
   out.weight_ij.assign(nl.pair_count(), 0.0);
   out.has_fluid.assign(n, 0);
   const auto nb = nl.neighbours();
-  const auto distance = nl.distance_ij();
   const auto& kernel = nl.kernel();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == 0) continue;
     double wsum = 0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
-      if (kind[static_cast<std::size_t>(nb[k])] == 0) wsum += kernel.value(distance[k]);
+      if (kind[static_cast<std::size_t>(nb[k])] == 0) wsum += kernel.value(nl.distance_ij(i, k));
     if (wsum <= 0) continue;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
       if (kind[static_cast<std::size_t>(nb[k])] == 0)
-        out.weight_ij[k] = kernel.value(distance[k]) / wsum;
+        out.weight_ij[k] = kernel.value(nl.distance_ij(i, k)) / wsum;
     out.has_fluid[i] = 1;
   }
 }

@@ -42,9 +42,9 @@ TEST(NeighbourList, MatchesBruteForceOnRandomParticles) {
         const auto j = nl.neighbours()[k];
         got.push_back(j);
         const double dx = xi[j] - xi[i], dz = zeta[j] - zeta[i];
-        EXPECT_DOUBLE_EQ(nl.xi_ij()[k], dx);
-        EXPECT_DOUBLE_EQ(nl.zeta_ij()[k], dz);
-        EXPECT_NEAR(nl.distance_ij()[k], std::hypot(dx, dz), 1e-15);
+        EXPECT_DOUBLE_EQ(nl.xi_ij(i, k), dx);
+        EXPECT_DOUBLE_EQ(nl.zeta_ij(i, k), dz);
+        EXPECT_NEAR(nl.distance_ij(i, k), std::hypot(dx, dz), 1e-15);
         const auto g = kernel.gradient_ij(dx, dz);
         EXPECT_NEAR(nl.dw_xi_ij()[k], g[0], 1e-12 * std::abs(kernel.dr(kernel.h)));
         EXPECT_NEAR(nl.dw_zeta_ij()[k], g[1], 1e-12 * std::abs(kernel.dr(kernel.h)));

@@ -93,7 +93,7 @@ TEST_F(Exactness, StencilWeightsEqualDirectFormulas) {
   grad.apply(phi, gx, gz);
   sph2.apply(phi, xx, zz, xz);
   const auto nb = nl_.neighbours();
-  const auto rx = nl_.xi_ij(), rz = nl_.zeta_ij(), dwx = nl_.dw_xi_ij(), dwz = nl_.dw_zeta_ij();
+  const auto dwx = nl_.dw_xi_ij(), dwz = nl_.dw_zeta_ij();
   double max_err = 0.0, max_val = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (sph2.fallback()[i]) continue;
@@ -107,7 +107,7 @@ TEST_F(Exactness, StencilWeightsEqualDirectFormulas) {
     // Eq. (12) with M_i⁻¹ from the geometry; F uses the corrected gradient ∇̃w = L ∇w.
     Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
     for (std::size_t k = nl_.begin(i); k < nl_.end(i); ++k) {
-      const Eigen::Vector2d r(rx[k], rz[k]);
+      const Eigen::Vector2d r(nl_.xi_ij(i, k), nl_.zeta_ij(i, k));
       const Eigen::Vector2d wt = l * Eigen::Vector2d(dwx[k], dwz[k]);
       const double f = r.dot(wt) / std::pow(r.squaredNorm(), 2);
       const Eigen::Vector3d q(r[0] * r[0], r[1] * r[1], r[0] * r[1]);

@@ -88,8 +88,8 @@ TEST(TransformedOperators, LaplacianWeightsEqualCDotDHat) {
   }
 }
 
-// Over h ≡ 0 the operators are the computational plane's own: the gradient weights are the same
-// array (nothing copied or combined) and the Laplacian is ∂ξξ + ∂ζζ of SPH(2).
+// Over h ≡ 0 the operators are the computational plane's own: the gradient pairs are the corrected
+// gradient's to the bit and the Laplacian is ∂ξξ + ∂ζζ of SPH(2).
 TEST(TransformedOperators, FlatBedUsesTheComputationalPlaneWeightsThemselves) {
   const double dx = 1.0 / 20;
   auto particles = test::make_lattice(20, 20, dx, 0.2, 7);
@@ -102,18 +102,29 @@ TEST(TransformedOperators, FlatBedUsesTheComputationalPlaneWeightsThemselves) {
   TransformedOperators ops;
   ops.update(geometry, zero, zero);
   ASSERT_TRUE(ops.flat());
-  EXPECT_EQ(ops.gradient_x_ij().data(), geometry.gradient().weight_xi_ij().data());
-  EXPECT_EQ(ops.gradient_y_ij().data(), geometry.gradient().weight_zeta_ij().data());
   const auto lap = ops.laplacian_ij();
-  const auto xx = geometry.second_derivatives().weight_xixi_ij();
-  const auto zz = geometry.second_derivatives().weight_zetazeta_ij();
-  for (std::size_t k = 0; k < lap.size(); ++k) ASSERT_DOUBLE_EQ(lap[k], xx[k] + zz[k]);
-  // A bed anywhere non-flat switches the combination back on.
+  const auto& sph2 = geometry.second_derivatives();
+  const auto g_xi = geometry.gradient().weight_xi_ij(),
+             g_zeta = geometry.gradient().weight_zeta_ij();
+  for (std::size_t i = 0; i < nl.particle_count(); ++i)
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const auto w = sph2.weights_ij(i, k);
+      ASSERT_DOUBLE_EQ(lap[k], w.xixi + w.zetazeta);
+      ASSERT_EQ(ops.gradient_ij(i, k)[0], g_xi[k]);
+      ASSERT_EQ(ops.gradient_ij(i, k)[1], g_zeta[k]);
+    }
+  // A bed anywhere non-flat switches the combination back on, at that particle only.
   std::vector<double> dh = zero;
   dh[3] = 1e-3;
   ops.update(geometry, dh, zero);
   EXPECT_FALSE(ops.flat());
-  EXPECT_NE(ops.gradient_x_ij().data(), geometry.gradient().weight_xi_ij().data());
+  const std::size_t k = nl.begin(3);
+  ASSERT_LT(k, nl.end(3));
+  EXPECT_EQ(ops.gradient_ij(3, k)[0], g_xi[k] - 1e-3 * g_zeta[k]);
+  const auto w = sph2.weights_ij(3, k);
+  const double expected = w.xixi - 2e-3 * w.xizeta + (1 + 1e-6) * w.zetazeta;
+  EXPECT_NEAR(ops.laplacian_ij()[k], expected, 1e-14 * std::abs(expected));
+  EXPECT_NE(ops.laplacian_ij()[k], w.xixi + w.zetazeta);
 }
 
 // Errors of the physical gradient and Laplacian for φ = eˣ sin y, y = ζ + h(ξ); ∇²φ = 0, so the

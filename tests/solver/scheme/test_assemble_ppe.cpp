@@ -217,8 +217,8 @@ TEST(AssemblePpeFallback, NonEllipticRowTakesTheMorrisWeights) {
   double diagonal = 0;
   std::vector<double> morris;
   for (std::size_t k = p.nl.begin(i); k < p.nl.end(i); ++k) {
-    morris.push_back(operators::morris_weight_ij(p.s.volume[p.nl.neighbours()[k]], p.nl.xi_ij()[k],
-                                                 p.nl.zeta_ij()[k], p.nl.distance_ij()[k],
+    morris.push_back(operators::morris_weight_ij(p.s.volume[p.nl.neighbours()[k]], p.nl.xi_ij(i, k),
+                                                 p.nl.zeta_ij(i, k), p.nl.distance_ij(i, k),
                                                  p.nl.dw_xi_ij()[k], p.nl.dw_zeta_ij()[k]));
     EXPECT_GT(morris.back(), 0.0);
     diagonal -= morris.back();

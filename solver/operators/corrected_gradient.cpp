@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "operators/matrix_condition.hpp"
-#include "operators/stencil.hpp"
 
 namespace bfsph::operators {
 
@@ -14,8 +13,7 @@ void CorrectedGradient::compute(const NeighbourList& nl, std::span<const double>
   const std::size_t n = nl.particle_count();
   if (volume.size() != n) throw std::invalid_argument("CorrectedGradient: volume size mismatch");
   nl_ = &nl;
-  weight_xi_ij_.resize(nl.pair_count());
-  weight_zeta_ij_.resize(nl.pair_count());
+  volume_.assign(volume.begin(), volume.end());
   correction_.resize(n);
   condition_.resize(n);
   fallback_.resize(n);
@@ -45,11 +43,6 @@ void CorrectedGradient::compute(const NeighbourList& nl, std::span<const double>
     correction_[i] = l;
     condition_[i] = condition;
     fallback_[i] = (parameters.correct && degenerate) ? 1 : 0;
-    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const double v = volume[neighbours[k]];
-      weight_xi_ij_[k] = v * (l(0, 0) * dw_xi[k] + l(0, 1) * dw_zeta[k]);
-      weight_zeta_ij_[k] = v * (l(1, 0) * dw_xi[k] + l(1, 1) * dw_zeta[k]);
-    }
   }
   fallback_count_ = fallbacks;
 }
@@ -57,8 +50,25 @@ void CorrectedGradient::compute(const NeighbourList& nl, std::span<const double>
 void CorrectedGradient::apply(std::span<const double> phi, std::span<double> dphi_dxi,
                               std::span<double> dphi_dzeta) const {
   if (nl_ == nullptr) throw std::logic_error("CorrectedGradient::apply before compute");
-  apply_stencil(*nl_, weight_xi_ij_, phi, dphi_dxi);
-  apply_stencil(*nl_, weight_zeta_ij_, phi, dphi_dzeta);
+  const NeighbourList& nl = *nl_;
+  const std::size_t n = nl.particle_count();
+  if (phi.size() != n || dphi_dxi.size() != n || dphi_dzeta.size() != n)
+    throw std::invalid_argument("CorrectedGradient::apply: size mismatch");
+  const auto neighbours = nl.neighbours();
+  const auto ni = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < ni; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double gx = 0.0, gz = 0.0;
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const auto g = weight_ij(i, k);
+      const double d = phi[neighbours[k]] - phi[i];
+      gx += g[0] * d;
+      gz += g[1] * d;
+    }
+    dphi_dxi[i] = gx;
+    dphi_dzeta[i] = gz;
+  }
 }
 
 }  // namespace bfsph::operators

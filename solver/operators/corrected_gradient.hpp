@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -25,7 +26,9 @@ struct CorrectedGradientParameters {
 };
 
 // The corrected-gradient stencil. The weights g_ij = V_j ∇̃w_ij (∇̃w_ij = L_i ∇w_ij) are the
-// single code path: apply() evaluates Σ_j g_ij φ_ij with them, and a PPE row takes them directly.
+// single code path: apply() evaluates Σ_j g_ij φ_ij with them, and every operator built on the
+// gradient reads them through weight_ij. They are evaluated from L_i, V_j and the stored ∇w_ij
+// when read rather than stored (16 bytes per pair): the same arithmetic, the same values.
 class CorrectedGradient {
  public:
   // volume: V_j per particle (same indexing as the positions the list was built from). Keeps a
@@ -34,8 +37,13 @@ class CorrectedGradient {
                const CorrectedGradientParameters& parameters = {});
 
   const NeighbourList& neighbour_list() const { return *nl_; }
-  std::span<const double> weight_xi_ij() const { return weight_xi_ij_; }
-  std::span<const double> weight_zeta_ij() const { return weight_zeta_ij_; }
+  // g_ij of particle i's neighbour entry k (nl.begin(i) <= k < nl.end(i)).
+  std::array<double, 2> weight_ij(std::size_t i, std::size_t k) const {
+    const double v = volume_[static_cast<std::size_t>(nl_->neighbours()[k])];
+    const Eigen::Matrix2d& l = correction_[i];
+    const double dw_xi = nl_->dw_xi_ij()[k], dw_zeta = nl_->dw_zeta_ij()[k];
+    return {v * (l(0, 0) * dw_xi + l(0, 1) * dw_zeta), v * (l(1, 0) * dw_xi + l(1, 1) * dw_zeta)};
+  }
   std::span<const Eigen::Matrix2d> correction() const { return correction_; }  // L_i
   std::span<const double> condition() const { return condition_; }             // κ₁(L_i⁻¹)
   std::span<const std::uint8_t> fallback() const { return fallback_; }  // 1: L_i = I was used
@@ -47,7 +55,7 @@ class CorrectedGradient {
 
  private:
   const NeighbourList* nl_ = nullptr;
-  std::vector<double> weight_xi_ij_, weight_zeta_ij_, condition_;
+  std::vector<double> volume_, condition_;
   std::vector<Eigen::Matrix2d> correction_;
   std::vector<std::uint8_t> fallback_;
   std::size_t fallback_count_ = 0;

@@ -36,7 +36,6 @@ void Sph2SecondDerivatives::compute(const CorrectedGradient& gradient,
   fallback_.resize(n);
 
   const auto offsets = nl.offsets();
-  const auto g_xi = gradient.weight_xi_ij(), g_zeta = gradient.weight_zeta_ij();
 
   std::size_t fallbacks = 0;
   const auto ni = static_cast<std::int64_t>(n);
@@ -50,8 +49,9 @@ void Sph2SecondDerivatives::compute(const CorrectedGradient& gradient,
       const double xi_ij = nl.xi_ij(ik, k), zeta_ij = nl.zeta_ij(ik, k);
       const Eigen::Vector3d q(xi_ij * xi_ij, zeta_ij * zeta_ij, xi_ij * zeta_ij);
       const Eigen::RowVector2d r(xi_ij, zeta_ij);
-      const Eigen::RowVector2d g(g_xi[k], g_zeta[k]);
-      const double vf = volume_f(xi_ij, zeta_ij, nl.distance_ij(ik, k), g_xi[k], g_zeta[k]);
+      const auto g_ij = gradient.weight_ij(ik, k);
+      const Eigen::RowVector2d g(g_ij[0], g_ij[1]);
+      const double vf = volume_f(xi_ij, zeta_ij, nl.distance_ij(ik, k), g_ij[0], g_ij[1]);
       q_moment.noalias() += (vf * q) * q.transpose();
       b.noalias() += (vf * q) * r;
       c.noalias() += q * g;
@@ -75,7 +75,7 @@ Sph2PairWeights Sph2SecondDerivatives::weights_ij(std::size_t i, std::size_t k) 
   const NeighbourList& nl = *nl_;
   const double xi_ij = nl.xi_ij(i, k), zeta_ij = nl.zeta_ij(i, k),
                distance_ij = nl.distance_ij(i, k);
-  const double g_xi = gradient_->weight_xi_ij()[k], g_zeta = gradient_->weight_zeta_ij()[k];
+  const auto [g_xi, g_zeta] = gradient_->weight_ij(i, k);
   if (fallback_[i]) {
     const double half_morris =
         0.5 * morris_weight_ij(volume_[static_cast<std::size_t>(nl.neighbours()[k])], xi_ij,

@@ -22,14 +22,11 @@ void TransformedOperators::update(const Sph2Geometry& geometry, std::span<const 
 
   const auto& sph2 = geometry.second_derivatives();
   const bool second_order = first == FirstDerivative::second_order;
+  second_order_ = second_order;
+  gradient_ = &geometry.gradient();
   if (second_order) {
     gradient2_xi_ij_.resize(pairs);
     gradient2_zeta_ij_.resize(pairs);
-    g_xi_ = gradient2_xi_ij_;
-    g_zeta_ = gradient2_zeta_ij_;
-  } else {
-    g_xi_ = geometry.gradient().weight_xi_ij();
-    g_zeta_ = geometry.gradient().weight_zeta_ij();
   }
   const auto offsets = nl.offsets();
   const auto ni = static_cast<std::int64_t>(n);
@@ -48,9 +45,9 @@ void TransformedOperators::update(const Sph2Geometry& geometry, std::span<const 
         gradient2_xi_ij_[k] = w.gradient2_xi;
         gradient2_zeta_ij_[k] = w.gradient2_zeta;
       }
-      laplacian_ij_[k] =
-          flat ? w.xixi + w.zetazeta
-               : -d2h_i * g_zeta_[k] + w.xixi - 2.0 * dh_i * w.xizeta + c_zetazeta * w.zetazeta;
+      laplacian_ij_[k] = flat ? w.xixi + w.zetazeta
+                              : -d2h_i * first_derivative_ij(i, k)[1] + w.xixi -
+                                    2.0 * dh_i * w.xizeta + c_zetazeta * w.zetazeta;
     }
   }
 }
@@ -72,12 +69,12 @@ void TransformedOperators::gradient_about(std::span<const double> phi,
   const auto ni = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < ni; ++i) {
-    const double dh_i = dh_[i];
     double gx = 0.0, gy = 0.0;
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const auto a = gradient_ij(static_cast<std::size_t>(i), k);
       const double d = phi[neighbours[k]] - centre[i];
-      gx += (g_xi_[k] - dh_i * g_zeta_[k]) * d;
-      gy += g_zeta_[k] * d;
+      gx += a[0] * d;
+      gy += a[1] * d;
     }
     dphi_dx[i] = gx;
     dphi_dy[i] = gy;
@@ -102,11 +99,11 @@ void TransformedOperators::divergence(std::span<const double> u, std::span<const
   // One pass, so that no scratch field is needed: Σ_j a^x_ij (u_j − u_i) + a^y_ij (v_j − v_i).
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < ni; ++i) {
-    const double dh_i = dh_[i];
     double sum = 0.0;
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const auto j = neighbours[k];
-      sum += (g_xi_[k] - dh_i * g_zeta_[k]) * (u[j] - u[i]) + g_zeta_[k] * (v[j] - v[i]);
+      const auto a = gradient_ij(static_cast<std::size_t>(i), k);
+      sum += a[0] * (u[j] - u[i]) + a[1] * (v[j] - v[i]);
     }
     div[i] = sum;
   }

@@ -33,7 +33,8 @@ class TransformedOperators {
 
   // (a^x_ij, a^y_ij) of particle i's neighbour entry k (nl.begin(i) <= k < nl.end(i)).
   std::array<double, 2> gradient_ij(std::size_t i, std::size_t k) const {
-    return {g_xi_[k] - dh_[i] * g_zeta_[k], g_zeta_[k]};
+    const auto g = first_derivative_ij(i, k);
+    return {g[0] - dh_[i] * g[1], g[1]};
   }
   // True when h′ = h″ = 0 at every particle: the gradient is the computational-plane one itself.
   bool flat() const { return flat_; }
@@ -52,11 +53,18 @@ class TransformedOperators {
   void laplacian(std::span<const double> phi, std::span<double> laplacian) const;
 
  private:
+  // The computational-plane weights g_ij: the corrected gradient's, or the second-order
+  // gradient's (kept here, since SPH(2) stores no pair weights).
+  std::array<double, 2> first_derivative_ij(std::size_t i, std::size_t k) const {
+    if (second_order_) return {gradient2_xi_ij_[k], gradient2_zeta_ij_[k]};
+    return gradient_->weight_ij(i, k);
+  }
+
   const NeighbourList* nl_ = nullptr;
+  const CorrectedGradient* gradient_ = nullptr;
   std::vector<double> dh_, laplacian_ij_;
-  // The first-derivative weights g_ij: the corrected gradient's, or (second order) copies here.
   std::vector<double> gradient2_xi_ij_, gradient2_zeta_ij_;
-  std::span<const double> g_xi_, g_zeta_;
+  bool second_order_ = false;
   bool flat_ = false;
 };
 

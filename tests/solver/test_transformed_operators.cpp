@@ -104,14 +104,13 @@ TEST(TransformedOperators, FlatBedUsesTheComputationalPlaneWeightsThemselves) {
   ASSERT_TRUE(ops.flat());
   const auto lap = ops.laplacian_ij();
   const auto& sph2 = geometry.second_derivatives();
-  const auto g_xi = geometry.gradient().weight_xi_ij(),
-             g_zeta = geometry.gradient().weight_zeta_ij();
+  const auto& gradient = geometry.gradient();
   for (std::size_t i = 0; i < nl.particle_count(); ++i)
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
       const auto w = sph2.weights_ij(i, k);
       ASSERT_DOUBLE_EQ(lap[k], w.xixi + w.zetazeta);
-      ASSERT_EQ(ops.gradient_ij(i, k)[0], g_xi[k]);
-      ASSERT_EQ(ops.gradient_ij(i, k)[1], g_zeta[k]);
+      ASSERT_EQ(ops.gradient_ij(i, k)[0], gradient.weight_ij(i, k)[0]);
+      ASSERT_EQ(ops.gradient_ij(i, k)[1], gradient.weight_ij(i, k)[1]);
     }
   // A bed anywhere non-flat switches the combination back on, at that particle only.
   std::vector<double> dh = zero;
@@ -120,7 +119,8 @@ TEST(TransformedOperators, FlatBedUsesTheComputationalPlaneWeightsThemselves) {
   EXPECT_FALSE(ops.flat());
   const std::size_t k = nl.begin(3);
   ASSERT_LT(k, nl.end(3));
-  EXPECT_EQ(ops.gradient_ij(3, k)[0], g_xi[k] - 1e-3 * g_zeta[k]);
+  const auto g = gradient.weight_ij(3, k);
+  EXPECT_EQ(ops.gradient_ij(3, k)[0], g[0] - 1e-3 * g[1]);
   const auto w = sph2.weights_ij(3, k);
   const double expected = w.xixi - 2e-3 * w.xizeta + (1 + 1e-6) * w.zetazeta;
   EXPECT_NEAR(ops.laplacian_ij()[k], expected, 1e-14 * std::abs(expected));

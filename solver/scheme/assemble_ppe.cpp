@@ -55,7 +55,7 @@ std::size_t assemble_ppe(const operators::NeighbourList& nl, std::span<const dou
       else if (fluid)
         value = lap[k];
       else
-        value = -walls.weight_ij[k];
+        value = -walls.weight_ij(i, k);
       values[pos] = value;
       diagonal -= fluid ? value : 0.0;
     }

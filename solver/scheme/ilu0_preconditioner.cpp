@@ -4,12 +4,11 @@
 
 namespace bfsph::solver {
 
-Ilu0Preconditioner& Ilu0Preconditioner::factorize(const Matrix& a) {
-  const auto n = static_cast<std::size_t>(a.rows());
-  const auto nnz = static_cast<std::size_t>(a.nonZeros());
-  outer_.assign(a.outerIndexPtr(), a.outerIndexPtr() + n + 1);
-  inner_.assign(a.innerIndexPtr(), a.innerIndexPtr() + nnz);
-  values_.assign(a.valuePtr(), a.valuePtr() + nnz);
+Ilu0Preconditioner& Ilu0Preconditioner::factorize(std::size_t n, const int* outer, const int* inner,
+                                                  const double* values, std::size_t nnz) {
+  outer_ = outer;
+  inner_ = inner;
+  values_.assign(values, values + nnz);
   diagonal_.assign(n, -1);
   position_.assign(n, -1);
   info_ = Eigen::Success;

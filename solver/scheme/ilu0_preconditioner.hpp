@@ -12,7 +12,9 @@ namespace bfsph::solver {
 // sorted column indices and a stored diagonal in every row, as assemble_ppe writes it. Unlike
 // Eigen's IncompleteLUT it allocates only on growth and never sorts, so a fresh factorisation
 // every step costs about two matrix-vector products; the particle order (columns of the lattice)
-// keeps the strongest (vertical) couplings inside the factors.
+// keeps the strongest (vertical) couplings inside the factors. The factors have A's pattern, so
+// they read A's index arrays rather than copying them: A must stay unchanged while this
+// preconditioner is used (as the iterative solver it serves requires anyway).
 class Ilu0Preconditioner {
  public:
   using Scalar = double;
@@ -25,9 +27,21 @@ class Ilu0Preconditioner {
   Eigen::Index rows() const { return static_cast<Eigen::Index>(diagonal_.size()); }
   Eigen::Index cols() const { return rows(); }
 
-  Ilu0Preconditioner& analyzePattern(const Matrix&) { return *this; }
-  Ilu0Preconditioner& factorize(const Matrix& a);
-  Ilu0Preconditioner& compute(const Matrix& a) { return factorize(a); }
+  // Templates, so that the Ref<const Matrix> an Eigen solver hands over is read in place: a
+  // conversion to Matrix would be a temporary copy whose index arrays die on return.
+  template <class MatrixType>
+  Ilu0Preconditioner& analyzePattern(const MatrixType&) {
+    return *this;
+  }
+  template <class MatrixType>
+  Ilu0Preconditioner& factorize(const MatrixType& a) {
+    return factorize(static_cast<std::size_t>(a.rows()), a.outerIndexPtr(), a.innerIndexPtr(),
+                     a.valuePtr(), static_cast<std::size_t>(a.nonZeros()));
+  }
+  template <class MatrixType>
+  Ilu0Preconditioner& compute(const MatrixType& a) {
+    return factorize(a);
+  }
 
   template <typename Rhs, typename Dest>
   void _solve_impl(const Rhs& b, Dest& x) const {
@@ -43,10 +57,13 @@ class Ilu0Preconditioner {
   Eigen::ComputationInfo info() const { return info_; }
 
  private:
+  Ilu0Preconditioner& factorize(std::size_t n, const int* outer, const int* inner,
+                                const double* values, std::size_t nnz);
   // x ← U⁻¹ L⁻¹ x in place (L unit lower triangular).
   void apply(double* x) const;
 
-  std::vector<int> outer_, inner_;
+  const int* outer_ = nullptr;  // A's
+  const int* inner_ = nullptr;
   std::vector<double> values_;
   std::vector<int> diagonal_;  // position of a_ii in values_
   std::vector<int> position_;  // scratch: where column j sits in the current row, or -1

@@ -25,21 +25,36 @@ std::vector<WallSide> classify_walls(std::span<const double> xi, std::span<const
 void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std::int32_t> kind,
                         WallExtrapolation& out) {
   const auto n = nl.particle_count();
-  out.weight_ij.assign(nl.pair_count(), 0.0);
   out.has_fluid.assign(n, 0);
+  out.shift.resize(n);
   const auto nb = nl.neighbours();
   const auto& kernel = nl.kernel();
+  // Which rows are stored, then where each starts, then their weights.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == 0) continue;
     double wsum = 0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
       if (kind[static_cast<std::size_t>(nb[k])] == 0) wsum += kernel.value(nl.distance_ij(i, k));
-    if (wsum <= 0) continue;
+    out.has_fluid[i] = wsum <= 0 ? 0 : 1;
+  }
+  std::int64_t stored = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!out.has_fluid[i]) continue;
+    out.shift[i] = stored - static_cast<std::int64_t>(nl.begin(i));
+    stored += static_cast<std::int64_t>(nl.end(i) - nl.begin(i));
+  }
+  out.weight.resize(static_cast<std::size_t>(stored));
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!out.has_fluid[i]) continue;
+    double wsum = 0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
-      if (kind[static_cast<std::size_t>(nb[k])] == 0)
-        out.weight_ij[k] = kernel.value(nl.distance_ij(i, k)) / wsum;
-    out.has_fluid[i] = 1;
+      if (kind[static_cast<std::size_t>(nb[k])] == 0) wsum += kernel.value(nl.distance_ij(i, k));
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
+      out.weight[static_cast<std::size_t>(static_cast<std::int64_t>(k) + out.shift[i])] =
+          kind[static_cast<std::size_t>(nb[k])] == 0 ? kernel.value(nl.distance_ij(i, k)) / wsum
+                                                     : 0.0;
   }
 }
 
@@ -52,7 +67,7 @@ void extrapolate_to_walls(const operators::NeighbourList& nl, std::span<const st
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == 0 || !weights.has_fluid[i]) continue;
     double sum = 0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) sum += weights.weight_ij[k] * q[nb[k]];
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) sum += weights.weight_ij(i, k) * q[nb[k]];
     q[i] = sum;
   }
 }
@@ -72,8 +87,8 @@ void wall_velocity(const operators::NeighbourList& nl, const WallExtrapolation& 
     double us = 0, vs = 0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
       const auto j = static_cast<std::size_t>(nb[k]);
-      us += weights.weight_ij[k] * u[j];
-      vs += weights.weight_ij[k] * v[j];
+      us += weights.weight_ij(i, k) * u[j];
+      vs += weights.weight_ij(i, k) * v[j];
     }
     if (side[i] == WallSide::lid && no_slip) {
       // The lid lies at ζ = height, parallel to the bed: it moves at U along the bed tangent

@@ -20,13 +20,22 @@ std::vector<WallSide> classify_walls(std::span<const double> xi, std::span<const
                                      std::span<const std::int32_t> kind, double x_min, double x_max,
                                      double lid_zeta = std::numeric_limits<double>::infinity());
 
-// Per pair (CSR-aligned): the Shepard weight w_wf = W_wf / Σ_f W_wf of each fluid neighbour f of
-// a fixed particle w (0 elsewhere); per fixed particle whether it has any fluid neighbour (if
-// not, it is outside every fluid particle's support: its q row is simply q = 0, its velocity 0).
-// Computed once per step; the pressure rows and the wall velocities both extrapolate with it.
+// Per pair: the Shepard weight w_wf = W_wf / Σ_f W_wf of each fluid neighbour f of a fixed
+// particle w (0 elsewhere); per fixed particle whether it has any fluid neighbour (if not, it is
+// outside every fluid particle's support: its q row is simply q = 0, its velocity 0). Computed
+// once per step; the pressure rows and the wall velocities both extrapolate with it. Only the
+// rows of fixed particles with fluid neighbours are stored (6–16 % of the pairs in the cases
+// here), so the weights cost 8 bytes per such pair, not per pair of the whole list.
 struct WallExtrapolation {
-  std::vector<double> weight_ij;
+  // w_wf of particle i's neighbour entry k (nl.begin(i) <= k < nl.end(i)).
+  double weight_ij(std::size_t i, std::size_t k) const {
+    return has_fluid[i] ? weight[static_cast<std::size_t>(static_cast<std::int64_t>(k) + shift[i])]
+                        : 0.0;
+  }
+
   std::vector<std::uint8_t> has_fluid;
+  std::vector<double> weight;       // the stored rows, one after another
+  std::vector<std::int64_t> shift;  // weight[k + shift[i]] is entry k of row i (stored rows)
 };
 void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std::int32_t> kind,
                         WallExtrapolation& out);

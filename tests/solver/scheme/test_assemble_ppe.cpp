@@ -157,7 +157,7 @@ TEST_P(AssemblePpe, WallRowsExtrapolateFromTheFluid) {
     double sum = 0;
     for (std::size_t k = p.nl.begin(i); k < p.nl.end(i); ++k) {
       const double c = coefficient(p.a, r, p.nl.neighbours()[k]);
-      EXPECT_EQ(c, -p.walls.weight_ij[k]) << i;
+      EXPECT_EQ(c, -p.walls.weight_ij(i, k)) << i;
       sum += c;
     }
     if (p.walls.has_fluid[i]) {

@@ -112,7 +112,8 @@ Eigen::VectorXd manufactured(const ClosedBox& b) {
   for (std::size_t i = 0; i < b.s.size(); ++i) {
     if (b.s.kind[i] == 0 || !b.walls.has_fluid[i]) continue;
     double v = 0;
-    for (std::size_t k = b.nl.begin(i); k < b.nl.end(i); ++k) v += b.walls.weight_ij[k] * q[nb[k]];
+    for (std::size_t k = b.nl.begin(i); k < b.nl.end(i); ++k)
+      v += b.walls.weight_ij(i, k) * q[nb[k]];
     q[static_cast<Eigen::Index>(i)] = v;
   }
   return q;

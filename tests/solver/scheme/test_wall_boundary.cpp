@@ -75,8 +75,13 @@ TEST(WallBoundary, PressureWeightsSumToOnePerWallParticleWithFluidNeighbours) {
   const auto& s = t.s;
   const auto& nl = t.nl;
   const auto& rows = t.rows;
-  ASSERT_EQ(rows.weight_ij.size(), nl.pair_count());
   ASSERT_EQ(rows.has_fluid.size(), s.size());
+  // Only the rows of fixed particles that see fluid are stored.
+  std::size_t wall_pairs = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (rows.has_fluid[i]) wall_pairs += nl.end(i) - nl.begin(i);
+  EXPECT_EQ(rows.weight.size(), wall_pairs);
+  EXPECT_LT(rows.weight.size(), nl.pair_count() / 2);
   const auto nb = nl.neighbours();
   std::size_t with_fluid = 0, without = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -84,12 +89,12 @@ TEST(WallBoundary, PressureWeightsSumToOnePerWallParticleWithFluidNeighbours) {
     bool any_fluid = false;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
       const auto j = static_cast<std::size_t>(nb[k]);
-      EXPECT_GE(rows.weight_ij[k], 0.0);
+      EXPECT_GE(rows.weight_ij(i, k), 0.0);
       if (s.kind[i] == 0 || s.kind[j] != 0) {
-        EXPECT_EQ(rows.weight_ij[k], 0.0) << i << "→" << j;
+        EXPECT_EQ(rows.weight_ij(i, k), 0.0) << i << "→" << j;
       }
       if (s.kind[i] != 0 && s.kind[j] == 0) any_fluid = true;
-      sum += rows.weight_ij[k];
+      sum += rows.weight_ij(i, k);
     }
     if (s.kind[i] == 0) {
       EXPECT_EQ(rows.has_fluid[i], 0) << i;

@@ -40,8 +40,8 @@ SIZES = [
     ("cadam_bump", 0.02, 2, 3),
     ("bench_basin", 0.04, 2, 3),
     ("cadam_bump", 0.01, 1, 2),
-    ("bench_basin", 0.02, 1, 2),
-    ("bench_basin", 0.01, 1, 1),
+    ("bench_basin", 0.02, 1, 3),
+    ("bench_basin", 0.01, 1, 3),
 ]
 QUICK_SIZES = [("bench_basin", 0.08, 1, 2), ("cadam_bump", 0.04, 1, 2), ("cadam_bump", 0.02, 1, 1)]
 

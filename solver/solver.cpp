@@ -68,6 +68,8 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
   relaxation_ = c.ppe.relaxation == "interior" ? Relaxation::interior
                 : c.ppe.relaxation == "both"   ? Relaxation::both
                                                : Relaxation::compression;
+  adjoint_divergence_ = c.ppe.divergence == "adjoint";
+  morris_laplacian_ = c.ppe.laplacian == "morris";
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
 
   if (options_.restart) {
@@ -359,7 +361,7 @@ void Solver::predict(double dt) {
   // in u reads as ∂u/∂x < 0 — a spurious compression that drives the tip and ejects particles.
   wall_velocity(neighbours_, wall_extrapolation_, wall_side_, bed_.dh, constants_.no_slip, u_star_,
                 v_star_, constants_.lid_velocity);
-  if (config_.ppe.divergence == "adjoint")
+  if (adjoint_divergence_)
     operators::adjoint_divergence(transformed_, geometry_.gradient().correction(), bed_.dh, volume_,
                                   pa.kind, u_star_, v_star_, divergence_);
   else
@@ -382,7 +384,7 @@ void Solver::solve_pressure(double dt) {
                        relaxation_,
                        volume_};
     std::span<const double> laplacian = transformed_.laplacian_ij();
-    if (config_.ppe.laplacian == "morris") {
+    if (morris_laplacian_) {
       morris_.compute(neighbours_, volume_);
       laplacian = morris_.weight_ij();
     }
@@ -403,8 +405,7 @@ void Solver::solve_pressure(double dt) {
       for (std::size_t i = 0; i < pa.size(); ++i) scratch_a_[i] = rho_g * bed_.y[i];
       const ClosedPpeInputs in{pa.kind,   wall_extrapolation_.has_fluid, volume_, pa.xi, pa.zeta,
                                scratch_a_};
-      const auto laplacian =
-          config_.ppe.laplacian == "morris" ? morris_.weight_ij() : transformed_.laplacian_ij();
+      const auto laplacian = morris_laplacian_ ? morris_.weight_ij() : transformed_.laplacian_ij();
       last_ppe_ =
           closed_ppe_
               .solve(ppe_solver_, neighbours_, laplacian, in, ppe_matrix_, ppe_rhs_, ppe_solution_)

@@ -86,6 +86,8 @@ class Solver {
   WallExtrapolation wall_extrapolation_;
   PpeSolver ppe_solver_;
   Relaxation relaxation_ = Relaxation::compression;  // ppe.relaxation, parsed once
+  bool adjoint_divergence_ = false;                  // ppe.divergence = "adjoint"
+  bool morris_laplacian_ = false;                    // ppe.laplacian = "morris"
   ClosedDomainPpe closed_ppe_;
   SparseMatrix ppe_matrix_;
   Eigen::VectorXd ppe_rhs_, ppe_solution_;

@@ -475,7 +475,8 @@ void Solver::shift_and_move(double dt) {
                             neighbours_.kernel().h,
                             state_.max_speed,
                             dt,
-                            config_.shifting.max_fraction * constants_.dx};
+                            config_.shifting.max_fraction * constants_.dx,
+                            config_.shifting.velocity_correction};
     particle_shifting(geometry_.gradient(), surface_, in, shift_xi_, shift_zeta_, pa.u, pa.v,
                       scratch_a_, scratch_b_, scratch_c_, scratch_d_);
   }

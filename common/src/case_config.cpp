@@ -203,7 +203,12 @@ const ParameterTable<ShiftingConfig>& shifting_table() {
           .real("coefficient", &ShiftingConfig::coefficient, 2.0, 0.0, 10.0,
                 "shifting coefficient A in dr = -A h U dt grad C (U the largest speed)")
           .real("max_fraction", &ShiftingConfig::max_fraction, 0.1, 0.0, 1.0,
-                "cap on one step's shift, as a fraction of dx");
+                "cap on one step's shift, as a fraction of dx")
+          // The Taylor update carries the velocity field to the shifted position; it is not
+          // energy-conserving (the CADAM budget puts most of the scheme's energy gain there), so
+          // it can be switched off to measure what it does.
+          .boolean("velocity_correction", &ShiftingConfig::velocity_correction, true,
+                   "correct the velocity to the shifted position, u += dr . grad u");
   return t;
 }
 

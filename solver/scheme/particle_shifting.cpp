@@ -44,7 +44,7 @@ void particle_shifting(const operators::CorrectedGradient& gradient, const FreeS
     d_xi[i] = sx;
     d_zeta[i] = sz;
   }
-  if (diffusion <= 0) return;
+  if (diffusion <= 0 || !in.velocity_correction) return;
   gradient.apply(u, grad_a, grad_b);
   gradient.apply(v, grad_c, grad_d);
 #pragma omp parallel for schedule(static)

@@ -14,6 +14,7 @@ struct ShiftingInputs {
   std::span<const std::int32_t> kind;
   std::span<const double> volume;
   double coefficient = 2, h = 0, speed = 0, dt = 0, cap = 0;
+  bool velocity_correction = true;  // u += δr·∇u (else the velocities are left as they are)
 };
 
 // Writes the shift (d_xi, d_zeta) of every fluid particle (0 for fixed ones) and corrects u, v by

@@ -77,6 +77,7 @@ struct ShiftingConfig {
   bool enabled = true;
   double coefficient = 2.0;
   double max_fraction = 0.1;  // cap on one step's shift, as a fraction of dx
+  bool velocity_correction = true;
 };
 
 // Conservation limits a run is held to (issue #7): beyond them it stops with the cause named,

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "operators/matrix_condition.hpp"
+#include "operators/stencil.hpp"
 
 namespace bfsph::operators {
 
@@ -50,25 +51,8 @@ void CorrectedGradient::compute(const NeighbourList& nl, std::span<const double>
 void CorrectedGradient::apply(std::span<const double> phi, std::span<double> dphi_dxi,
                               std::span<double> dphi_dzeta) const {
   if (nl_ == nullptr) throw std::logic_error("CorrectedGradient::apply before compute");
-  const NeighbourList& nl = *nl_;
-  const std::size_t n = nl.particle_count();
-  if (phi.size() != n || dphi_dxi.size() != n || dphi_dzeta.size() != n)
-    throw std::invalid_argument("CorrectedGradient::apply: size mismatch");
-  const auto neighbours = nl.neighbours();
-  const auto ni = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < ni; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    double gx = 0.0, gz = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const auto g = weight_ij(i, k);
-      const double d = phi[neighbours[k]] - phi[i];
-      gx += g[0] * d;
-      gz += g[1] * d;
-    }
-    dphi_dxi[i] = gx;
-    dphi_dzeta[i] = gz;
-  }
+  apply_stencils<2>(*nl_, [this](std::size_t i, std::size_t k) { return weight_ij(i, k); }, phi,
+                    {dphi_dxi, dphi_dzeta});
 }
 
 }  // namespace bfsph::operators

@@ -6,6 +6,7 @@
 
 #include "operators/matrix_condition.hpp"
 #include "operators/morris_laplacian.hpp"
+#include "operators/stencil.hpp"
 
 namespace bfsph::operators {
 
@@ -96,51 +97,21 @@ void Sph2SecondDerivatives::apply(std::span<const double> phi, std::span<double>
                                   std::span<double> phi_zetazeta,
                                   std::span<double> phi_xizeta) const {
   if (nl_ == nullptr) throw std::logic_error("Sph2SecondDerivatives::apply before compute");
-  const NeighbourList& nl = neighbour_list();
-  const std::size_t n = nl.particle_count();
-  if (phi.size() != n || phi_xixi.size() != n || phi_zetazeta.size() != n || phi_xizeta.size() != n)
-    throw std::invalid_argument("Sph2SecondDerivatives::apply: size mismatch");
-  const auto neighbours = nl.neighbours();
-  const auto ni = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < ni; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    double xx = 0.0, zz = 0.0, xz = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const Sph2PairWeights w = weights_ij(i, k);
-      const double d = phi[neighbours[k]] - phi[i];
-      xx += w.xixi * d;
-      zz += w.zetazeta * d;
-      xz += w.xizeta * d;
-    }
-    phi_xixi[i] = xx;
-    phi_zetazeta[i] = zz;
-    phi_xizeta[i] = xz;
-  }
+  const auto weight = [this](std::size_t i, std::size_t k) {
+    const Sph2PairWeights w = weights_ij(i, k);
+    return std::array<double, 3>{w.xixi, w.zetazeta, w.xizeta};
+  };
+  apply_stencils<3>(neighbour_list(), weight, phi, {phi_xixi, phi_zetazeta, phi_xizeta});
 }
 
 void Sph2SecondDerivatives::apply_gradient2(std::span<const double> phi, std::span<double> dphi_dxi,
                                             std::span<double> dphi_dzeta) const {
   if (nl_ == nullptr) throw std::logic_error("Sph2SecondDerivatives::apply before compute");
-  const NeighbourList& nl = neighbour_list();
-  const std::size_t n = nl.particle_count();
-  if (phi.size() != n || dphi_dxi.size() != n || dphi_dzeta.size() != n)
-    throw std::invalid_argument("Sph2SecondDerivatives::apply_gradient2: size mismatch");
-  const auto neighbours = nl.neighbours();
-  const auto ni = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < ni; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    double gx = 0.0, gz = 0.0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const Sph2PairWeights w = weights_ij(i, k);
-      const double d = phi[neighbours[k]] - phi[i];
-      gx += w.gradient2_xi * d;
-      gz += w.gradient2_zeta * d;
-    }
-    dphi_dxi[i] = gx;
-    dphi_dzeta[i] = gz;
-  }
+  const auto weight = [this](std::size_t i, std::size_t k) {
+    const Sph2PairWeights w = weights_ij(i, k);
+    return std::array<double, 2>{w.gradient2_xi, w.gradient2_zeta};
+  };
+  apply_stencils<2>(neighbour_list(), weight, phi, {dphi_dxi, dphi_dzeta});
 }
 
 }  // namespace bfsph::operators

@@ -5,31 +5,21 @@
 #include <cmath>
 #include <vector>
 
-#include "operators/sph2_geometry.hpp"
+#include "operator_scene.hpp"
 #include "scheme/free_surface.hpp"
 #include "scheme/particle_shifting.hpp"
-#include "scheme_layout.hpp"
 
 namespace bfsph::solver {
 namespace {
 
 // A tank of fluid with one particle pushed off its lattice site, so that its neighbours see a
 // non-zero ∇C; the velocity is linear, u = a ξ + b ζ, which the corrected gradient reproduces.
-struct Scene {
-  test::SchemeLayout s = test::make_scheme_layout(0.01, 20, 12, 16);
-  operators::NeighbourList nl;
-  operators::Sph2Geometry geometry;
+struct Scene : test::OperatorScene {
   FreeSurface fs;
   std::vector<double> u, v, d_xi, d_zeta, a, b, c, d;
-  std::size_t moved = 0;
-  Scene() {
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (s.kind[i] == 0 && std::abs(s.xi[i] - 0.1) < 0.006 && std::abs(s.zeta[i] - 0.06) < 0.006)
-        moved = i;
-    s.xi[moved] += 0.3 * s.dx;
-    nl.set_kernel(operators::Kernel::from_spacing(s.dx));
-    nl.build(s.xi, s.zeta);
-    geometry.update(nl, s.volume);
+  Scene() : OperatorScene(test::make_scheme_layout(0.01, 20, 12, 16)) {
+    s.xi[s.fluid(10, 6)] += 0.3 * s.dx;
+    rebuild();
     fs.flag.assign(s.size(), 0);
     fs.normal_xi.assign(s.size(), 0.0);
     fs.normal_zeta.assign(s.size(), 0.0);

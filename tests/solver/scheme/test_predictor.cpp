@@ -7,24 +7,17 @@
 #include <numbers>
 #include <vector>
 
-#include "operators/sph2_geometry.hpp"
+#include "operator_scene.hpp"
 #include "operators/transformed_operators.hpp"
 #include "scheme/predictor.hpp"
-#include "scheme_layout.hpp"
 
 namespace bfsph::solver {
 namespace {
 
-struct Scene {
-  test::SchemeLayout s = test::make_scheme_layout(0.01, 20, 12, 16);
-  operators::NeighbourList nl;
-  operators::Sph2Geometry geometry;
+struct Scene : test::OperatorScene {
   operators::TransformedOperators ops;
   std::vector<double> u, v, lap_u, lap_v, u_star, v_star;
-  Scene() {
-    nl.set_kernel(operators::Kernel::from_spacing(s.dx));
-    nl.build(s.xi, s.zeta);
-    geometry.update(nl, s.volume);
+  Scene() : OperatorScene(test::make_scheme_layout(0.01, 20, 12, 16)) {
     const std::vector<double> zero(s.size(), 0.0);
     ops.update(geometry, zero, zero);
     // A particle-scale checkerboard: the mode explicit diffusion amplifies first.

@@ -25,6 +25,8 @@ RunInfo read_run_info(const std::filesystem::path& run_file) {
     info.status = file.attribute_text("/", "status");
     info.steps = file.attribute_int("/", "steps");
     info.wall_seconds = file.attribute_double("/", "wall_seconds");
+    if (file.exists("/timing/peak_rss_bytes"))
+      info.peak_rss_bytes = file.read_int64("/timing/peak_rss_bytes").at(0);
     const auto seconds = file.read_doubles("/timing/seconds");
     std::stringstream names(file.read_text("/timing/names"));
     const double total = std::accumulate(seconds.begin(), seconds.end(), 0.0);
@@ -168,6 +170,12 @@ std::string summary_json(const SummaryData& d) {
            *d.run.wall_seconds;
   j.value("particle_steps_per_second", rate);
   j.value("ppe_solve_share", d.run.ppe_solve_share);
+  // The solve process's own peak (a restarted run: the restart's); per particle of every kind.
+  if (d.run.peak_rss_bytes) {
+    j.value("peak_rss_bytes", *d.run.peak_rss_bytes);
+  } else {
+    j.null("peak_rss_bytes");
+  }
 
   // Every particle keeps its volume, so the fluid volume changes only if particles are lost.
   j.begin_object("volume_drift");

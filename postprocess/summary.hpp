@@ -19,7 +19,8 @@ struct RunInfo {
   std::string status;  // "completed" | "interrupted" | "failed: ..." | "running or killed" | ...
   std::optional<std::int64_t> steps;
   std::optional<double> wall_seconds;
-  std::optional<double> ppe_solve_share;  // /timing ppe_solve over the sum of all phases
+  std::optional<std::int64_t> peak_rss_bytes;  // absent in run files of older versions
+  std::optional<double> ppe_solve_share;       // /timing ppe_solve over the sum of all phases
 };
 
 // Never throws: a missing or unreadable run.h5 gives status "no run.h5" / "unreadable run.h5".

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "bfsph/error.hpp"
+#include "io/peak_memory.hpp"
 #include "io/signals.hpp"
 #include "operators/adjoint_divergence.hpp"
 #include "scheme/bed_contact.hpp"
@@ -560,6 +561,7 @@ void Solver::finish(const std::string& status) {
   summary.status = status;
   summary.phase_names = timers_.names();
   summary.phase_seconds = timers_.seconds();
+  summary.peak_rss_bytes = peak_resident_bytes();
   summary.log = step_log_;
   finish_run_file(options_.out_dir, summary);
   std::ostringstream os;
@@ -570,7 +572,12 @@ void Solver::finish(const std::string& status) {
             std::max(1e-9, summary.wall_seconds)
      << " particle-steps/s); wall corrections " << wall_corrections_ << ", bed contacts "
      << bed_contacts_ << ", non-elliptic PPE rows given Morris weights " << ppe_rows_replaced_
-     << ", viscous rows limited " << viscous_rows_limited_;
+     << ", viscous rows limited " << viscous_rows_limited_ << "; peak memory " << std::fixed
+     << std::setprecision(1) << static_cast<double>(summary.peak_rss_bytes) / (1 << 20) << " MiB ("
+     << std::setprecision(0)
+     << static_cast<double>(summary.peak_rss_bytes) /
+            static_cast<double>(std::max<std::size_t>(1, state_.particles.size()))
+     << " B per particle)";
   log_.line(os.str());
   log_.line(conservation_line());
   if (!options_.quiet) {

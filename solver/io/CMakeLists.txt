@@ -7,6 +7,7 @@ add_library(bfsph_solver_io STATIC
   signals.cpp
   solve_log.cpp
   timestamp.cpp
+  peak_memory.cpp
 )
 target_include_directories(bfsph_solver_io PUBLIC ${PROJECT_SOURCE_DIR}/solver)
 target_link_libraries(bfsph_solver_io PUBLIC bfsph_common)

@@ -223,6 +223,8 @@ void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
     file.set_attribute("/", "status", summary.status);
     file.write_text("/timing/names", join_lines(summary.phase_names));
     file.write("/timing/seconds", summary.phase_seconds);
+    const std::int64_t peak[] = {summary.peak_rss_bytes};
+    file.write("/timing/peak_rss_bytes", std::span<const std::int64_t>(peak));
     file.write("/log/step", log.step);
     file.write("/log/time", log.time);
     file.write("/log/dt", log.dt);

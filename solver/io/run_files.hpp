@@ -67,12 +67,13 @@ struct RunSummary {
   std::string status;                    // "completed" | "interrupted" | "failed: <cause>"
   std::vector<std::string> phase_names;  // e.g. PhaseTimers::names()
   std::vector<double> phase_seconds;     // e.g. PhaseTimers::seconds()
+  std::int64_t peak_rss_bytes = 0;       // this process's peak resident set (peak_resident_bytes)
   StepLog log;
 };
 
 // Rewrites OUT/run.h5 (atomically) with what write_run_file put there plus attributes steps,
-// end_time, wall_seconds, status, /timing/{names (newline-joined text), seconds} and
-// /log/{step,time,dt,ppe_iterations,ppe_residual}. May be called more than once (e.g. at every
+// end_time, wall_seconds, status, /timing/{names (newline-joined text), seconds, peak_rss_bytes}
+// and /log/{step,time,dt,ppe_iterations,ppe_residual}. May be called more than once (e.g. at every
 // checkpoint): each call replaces the previous end-of-run data. Throws RunError if run.h5 is
 // missing or unreadable, or the summary's arrays disagree in length.
 void finish_run_file(const std::filesystem::path& out_dir, const RunSummary& summary);

@@ -136,6 +136,10 @@ void check_summary(const fs::path& out) {
                           "\"volume_drift\"", "\"relative_change\": 0", "\"status\": \"completed\"",
                           "\"rmse_m\"", "\"arrival_sim_s\"", "\"arrival_exp_s\"", "\"G_crest\""})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  // The solver's own peak memory, carried over from run.h5 (a real number, not null).
+  const auto peak = json.find("\"peak_rss_bytes\": ");
+  ASSERT_NE(peak, std::string::npos) << json;
+  EXPECT_GT(std::stod(json.substr(peak + 18)), 1e6) << json;
   // The made-up measurement is 1 cm above the still-water depth of the flat gauge.
   const auto at = json.find("\"rmse_m\": ");
   ASSERT_NE(at, std::string::npos);

@@ -36,6 +36,7 @@ TEST(SummaryJson, HasTheDocumentedKeys) {
   d.run.status = "completed";
   d.run.steps = 10;
   d.run.wall_seconds = 2;
+  d.run.peak_rss_bytes = 123456789;
   d.fluid_initial = d.fluid_final = 100;
   GaugeResult g;
   g.name = "G1";
@@ -45,11 +46,11 @@ TEST(SummaryJson, HasTheDocumentedKeys) {
   d.gauges.push_back(g);
   d.fronts.push_back({"k", "z.csv", {4, 0.05, -0.01}});
   const auto json = summary_json(d);
-  for (const char* key :
-       {"\"fluid_particles\": 100", "\"steps\": 10", "\"wall_seconds\": 2",
-        "\"particle_steps_per_second\": 500", "\"ppe_solve_share\": null", "\"volume_drift\"",
-        "\"relative_change\": 0", "\"rmse_m\": 0.01", "\"arrival_sim_s\": null",
-        "\"arrival_exp_s\": null", "\"rmse_Z\": 0.05", "\"mean_diff_Z\": -0.01"})
+  for (const char* key : {"\"fluid_particles\": 100", "\"steps\": 10", "\"wall_seconds\": 2",
+                          "\"particle_steps_per_second\": 500", "\"ppe_solve_share\": null",
+                          "\"volume_drift\"", "\"relative_change\": 0", "\"rmse_m\": 0.01",
+                          "\"arrival_sim_s\": null", "\"arrival_exp_s\": null", "\"rmse_Z\": 0.05",
+                          "\"mean_diff_Z\": -0.01", "\"peak_rss_bytes\": 123456789"})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
 }
 

@@ -6,6 +6,7 @@
 
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
+#include "io/peak_memory.hpp"
 #include "io/run_files.hpp"
 #include "temp_dir.hpp"
 
@@ -373,6 +374,7 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   finish_run_file(dir.path(), summary);
   // A second call (e.g. at the next checkpoint) replaces the end-of-run data.
   summary.status = "completed";
+  summary.peak_rss_bytes = peak_resident_bytes();
   finish_run_file(dir.path(), summary);
   EXPECT_TRUE(temporary_files(dir.path()).empty());
 
@@ -390,6 +392,10 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   EXPECT_EQ(f.attribute_text("/", "status"), "completed");
   EXPECT_EQ(f.read_text("/timing/names"), "neighbours\nppe_solve");
   EXPECT_EQ(f.read_doubles("/timing/seconds"), summary.phase_seconds);
+  // A process that has read files and built a case holds more than a megabyte.
+  EXPECT_GT(summary.peak_rss_bytes, 1 << 20);
+  EXPECT_EQ(f.read_int64("/timing/peak_rss_bytes"),
+            std::vector<std::int64_t>{summary.peak_rss_bytes});
   EXPECT_EQ(f.read_int64("/log/step"), summary.log.step);
   EXPECT_EQ(f.read_doubles("/log/time"), summary.log.time);
   EXPECT_EQ(f.read_doubles("/log/dt"), summary.log.dt);

@@ -170,7 +170,7 @@ std::string summary_json(const SummaryData& d) {
            *d.run.wall_seconds;
   j.value("particle_steps_per_second", rate);
   j.value("ppe_solve_share", d.run.ppe_solve_share);
-  // The solve process's own peak (a restarted run: the restart's); per particle of every kind.
+  // The solve process's own peak (a restarted run: the restart's).
   if (d.run.peak_rss_bytes) {
     j.value("peak_rss_bytes", *d.run.peak_rss_bytes);
   } else {

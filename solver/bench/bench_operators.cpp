@@ -177,14 +177,14 @@ std::vector<ThroughputRow> throughput(std::size_t n_target) {
   // Warm-up: the first pass allocates; a solver step reuses the buffers, so time the reuse.
   nl.build(p.xi, p.zeta);
   gradient.compute(nl, p.volume);
-  sph2.compute(gradient, p.volume);
+  sph2.compute(gradient);
   const double t_nl = best_seconds(reps, [&] { nl.build(p.xi, p.zeta); });
   const double t_grad = best_seconds(reps, [&] {
     gradient.compute(nl, p.volume);
     gradient.apply(phi, a, b);
   });
   const double t_sph2 = best_seconds(reps, [&] {
-    sph2.compute(gradient, p.volume);
+    sph2.compute(gradient);
     sph2.apply(phi, a, b, c);
   });
   const double nd = static_cast<double>(n);

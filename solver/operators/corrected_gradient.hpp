@@ -44,6 +44,7 @@ class CorrectedGradient {
     const double dw_xi = nl_->dw_xi_ij()[k], dw_zeta = nl_->dw_zeta_ij()[k];
     return {v * (l(0, 0) * dw_xi + l(0, 1) * dw_zeta), v * (l(1, 0) * dw_xi + l(1, 1) * dw_zeta)};
   }
+  std::span<const double> volume() const { return volume_; }                   // V_j (a copy)
   std::span<const Eigen::Matrix2d> correction() const { return correction_; }  // L_i
   std::span<const double> condition() const { return condition_; }             // κ₁(L_i⁻¹)
   std::span<const std::uint8_t> fallback() const { return fallback_; }  // 1: L_i = I was used

@@ -7,7 +7,7 @@ namespace bfsph::operators {
 void Sph2Geometry::update(const NeighbourList& nl, std::span<const double> volume,
                           const Sph2GeometryParameters& parameters) {
   gradient_.compute(nl, volume, parameters.gradient);
-  second_.compute(gradient_, volume, parameters.second_derivatives);
+  second_.compute(gradient_, parameters.second_derivatives);
 }
 
 }  // namespace bfsph::operators

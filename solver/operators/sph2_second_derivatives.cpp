@@ -21,15 +21,11 @@ double volume_f(double xi_ij, double zeta_ij, double distance_ij, double g_xi, d
 }  // namespace
 
 void Sph2SecondDerivatives::compute(const CorrectedGradient& gradient,
-                                    std::span<const double> volume,
                                     const Sph2Parameters& parameters) {
   const NeighbourList& nl = gradient.neighbour_list();
   const std::size_t n = nl.particle_count();
-  if (volume.size() != n)
-    throw std::invalid_argument("Sph2SecondDerivatives: volume size mismatch");
   nl_ = &nl;
   gradient_ = &gradient;
-  volume_.assign(volume.begin(), volume.end());
   inverse_moment_.resize(n);
   b_.resize(n);
   c_.resize(n);
@@ -79,8 +75,8 @@ Sph2PairWeights Sph2SecondDerivatives::weights_ij(std::size_t i, std::size_t k) 
   const auto [g_xi, g_zeta] = gradient_->weight_ij(i, k);
   if (fallback_[i]) {
     const double half_morris =
-        0.5 * morris_weight_ij(volume_[static_cast<std::size_t>(nl.neighbours()[k])], xi_ij,
-                               zeta_ij, distance_ij, nl.dw_xi_ij()[k], nl.dw_zeta_ij()[k]);
+        0.5 * morris_weight_ij(gradient_->volume()[static_cast<std::size_t>(nl.neighbours()[k])],
+                               xi_ij, zeta_ij, distance_ij, nl.dw_xi_ij()[k], nl.dw_zeta_ij()[k]);
     return {half_morris, half_morris, 0.0, g_xi, g_zeta};
   }
   const Eigen::Matrix3d two_m_inverse = 2.0 * inverse_moment_[i];

@@ -49,10 +49,10 @@ struct Sph2PairWeights {
 
 class Sph2SecondDerivatives {
  public:
-  // Uses gradient's neighbour list and weights, which are referenced (not copied): both must
-  // outlive this object and stay unchanged while it is read (Sph2Geometry keeps them together).
-  void compute(const CorrectedGradient& gradient, std::span<const double> volume,
-               const Sph2Parameters& parameters = {});
+  // Uses gradient's neighbour list, weights and volumes V_j, which are referenced (not copied):
+  // both must outlive this object and stay unchanged while it is read (Sph2Geometry keeps them
+  // together).
+  void compute(const CorrectedGradient& gradient, const Sph2Parameters& parameters = {});
   // Points at another copy of the same corrected gradient (used when a geometry is copied).
   void rebind(const CorrectedGradient& gradient) { gradient_ = &gradient; }
 
@@ -73,7 +73,7 @@ class Sph2SecondDerivatives {
  private:
   const NeighbourList* nl_ = nullptr;
   const CorrectedGradient* gradient_ = nullptr;
-  std::vector<double> volume_, condition_;
+  std::vector<double> condition_;
   std::vector<Eigen::Matrix3d> inverse_moment_;
   std::vector<Eigen::Matrix<double, 3, 2>> b_, c_;  // B_i, C_i
   std::vector<std::uint8_t> fallback_;

@@ -26,16 +26,18 @@ void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std:
                         WallExtrapolation& out) {
   const auto n = nl.particle_count();
   out.has_fluid.assign(n, 0);
+  out.kernel_sum.assign(n, 0.0);
   out.shift.resize(n);
   const auto nb = nl.neighbours();
   const auto& kernel = nl.kernel();
-  // Which rows are stored, then where each starts, then their weights.
+  // Which rows are stored (and their normalisers), then where each starts, then their weights.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == 0) continue;
     double wsum = 0;
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
       if (kind[static_cast<std::size_t>(nb[k])] == 0) wsum += kernel.value(nl.distance_ij(i, k));
+    out.kernel_sum[i] = wsum;
     out.has_fluid[i] = wsum <= 0 ? 0 : 1;
   }
   std::int64_t stored = 0;
@@ -48,9 +50,7 @@ void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std:
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.has_fluid[i]) continue;
-    double wsum = 0;
-    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
-      if (kind[static_cast<std::size_t>(nb[k])] == 0) wsum += kernel.value(nl.distance_ij(i, k));
+    const double wsum = out.kernel_sum[i];
     for (std::size_t k = nl.begin(i); k < nl.end(i); ++k)
       out.weight[static_cast<std::size_t>(static_cast<std::int64_t>(k) + out.shift[i])] =
           kind[static_cast<std::size_t>(nb[k])] == 0 ? kernel.value(nl.distance_ij(i, k)) / wsum

@@ -34,6 +34,7 @@ struct WallExtrapolation {
   }
 
   std::vector<std::uint8_t> has_fluid;
+  std::vector<double> kernel_sum;   // Σ_f W_wf per fixed particle (0 for fluid ones)
   std::vector<double> weight;       // the stored rows, one after another
   std::vector<std::int64_t> shift;  // weight[k + shift[i]] is entry k of row i (stored rows)
 };

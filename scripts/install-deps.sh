@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libcgal-dev libgmp-dev libmpfr-dev
   libeigen3-dev libsuitesparse-dev
+  libhypre-dev libopenmpi-dev  # BoomerAMG, the multigrid PPE preconditioner (one MPI rank)
   libgmsh-dev gmsh
   libhdf5-dev hdf5-tools
   libvtk9-dev

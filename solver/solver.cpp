@@ -548,6 +548,7 @@ void Solver::write_snapshot_if_due() {
 void Solver::write_checkpoint_now() {
   auto t = timers_.scope("output");
   write_checkpoint(options_.out_dir, state_, step_log_);
+  ppe_solver_.rebuild_preconditioner();
   last_checkpoint_wall_ = wall_seconds();
 }
 

@@ -8,6 +8,7 @@ add_library(bfsph_solver STATIC
   predictor.cpp
   assemble_ppe.cpp
   ilu0_preconditioner.cpp
+  boomeramg_preconditioner.cpp
   solve_ppe.cpp
   closed_domain_ppe.cpp
   corrector.cpp
@@ -20,8 +21,9 @@ add_library(bfsph_solver STATIC
   ../solver.cpp)
 target_include_directories(bfsph_solver PUBLIC ${PROJECT_SOURCE_DIR}/solver)
 target_include_directories(bfsph_solver SYSTEM PUBLIC ${UMFPACK_INCLUDE_DIR})
+target_include_directories(bfsph_solver SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
 target_link_libraries(bfsph_solver PUBLIC bfsph_operators bfsph_solver_io bfsph_common
-  ${UMFPACK_LIBRARY} ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+  ${UMFPACK_LIBRARY} ${AMD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} ${HYPRE_LIBRARY} MPI::MPI_C)
 target_compile_options(bfsph_solver PRIVATE ${BFSPH_WARNINGS})
 
 add_executable(bfsph-solve ../main.cpp)

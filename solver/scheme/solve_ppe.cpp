@@ -1,5 +1,6 @@
 #include "scheme/solve_ppe.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -8,14 +9,19 @@
 namespace bfsph::solver {
 
 PpeSolver::PpeSolver(const PpeConfig& config)
-    : method_(config.solver), tolerance_(config.tolerance), max_iterations_(config.max_iterations) {
-  if (method_ != "bicgstab_ilu0" && method_ != "bicgstab_ilut" && method_ != "bicgstab_diagonal" &&
-      method_ != "umfpack")
+    : amg_reuse_steps_(config.amg_reuse_steps),
+      method_(config.solver),
+      tolerance_(config.tolerance),
+      max_iterations_(config.max_iterations) {
+  if (method_ != "bicgstab_ilu0" && method_ != "bicgstab_amg" && method_ != "bicgstab_ilut" &&
+      method_ != "bicgstab_diagonal" && method_ != "umfpack")
     throw InputError("ppe.solver = \"" + method_ + "\" is not a known solver");
   bicgstab_ilut_.setTolerance(tolerance_);
   bicgstab_ilut_.setMaxIterations(max_iterations_);
   bicgstab_ilu0_.setTolerance(tolerance_);
   bicgstab_ilu0_.setMaxIterations(max_iterations_);
+  bicgstab_amg_.setTolerance(tolerance_);
+  bicgstab_amg_.setMaxIterations(max_iterations_);
   bicgstab_diagonal_.setTolerance(tolerance_);
   bicgstab_diagonal_.setMaxIterations(max_iterations_);
   bicgstab_ilut_.preconditioner().setDroptol(config.ilut_drop_tolerance);
@@ -47,6 +53,35 @@ PpeSolveStats PpeSolver::solve_again(const SparseMatrix& a, const Eigen::VectorX
   return run(a, b, x, !factorised_);
 }
 
+PpeSolveStats PpeSolver::solve_amg(const SparseMatrix& a, const Eigen::VectorXd& b,
+                                   Eigen::VectorXd& x, bool factorise) {
+  // A hierarchy is dearer to build than to apply (at 1.4·10⁵ rows about as much as the whole
+  // solve), and the PPE of the next steps differs little: an older one may serve again, until
+  // the iterations it needs show that the matrix has moved on.
+  const bool keep = factorise && amg_age_ > 0 && amg_age_ < amg_reuse_steps_ &&
+                    bicgstab_amg_.preconditioner().rows() == a.rows();
+  if (keep) {
+    const int allowed = std::min(2 * amg_iterations_ + 2, max_iterations_);
+    bicgstab_amg_.preconditioner().keep_hierarchy(true);
+    bicgstab_amg_.setMaxIterations(allowed);
+    amg_start_ = x;
+    auto stats = iterate(bicgstab_amg_, a, b, x, true);
+    bicgstab_amg_.preconditioner().keep_hierarchy(false);
+    bicgstab_amg_.setMaxIterations(max_iterations_);
+    if (stats.converged && stats.iterations <= allowed) {
+      ++amg_age_;
+      return stats;
+    }
+    x = amg_start_;  // the old hierarchy no longer fits: start over with a new one
+  }
+  auto stats = iterate(bicgstab_amg_, a, b, x, factorise);
+  if (factorise) {
+    amg_age_ = 1;
+    amg_iterations_ = stats.iterations;
+  }
+  return stats;
+}
+
 PpeSolveStats PpeSolver::run(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                              bool factorise) {
   PpeSolveStats stats;
@@ -67,6 +102,8 @@ PpeSolveStats PpeSolver::run(const SparseMatrix& a, const Eigen::VectorXd& b, Ei
     stats.residual = (a * x - b).norm() / bnorm;
   } else if (method_ == "bicgstab_ilu0") {
     stats = iterate(bicgstab_ilu0_, a, b, x, factorise);
+  } else if (method_ == "bicgstab_amg") {
+    stats = solve_amg(a, b, x, factorise);
   } else if (method_ == "bicgstab_ilut") {
     stats = iterate(bicgstab_ilut_, a, b, x, factorise);
   } else {

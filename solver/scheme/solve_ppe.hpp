@@ -1,6 +1,5 @@
-// A pⁿ⁺¹ = b for the non-symmetric PPE: BiCGSTAB with an incomplete LU (ILU(0), threshold ILUT)
-// or a diagonal preconditioner, warm-started from the previous pressure, or a direct sparse LU
-// (UMFPACK).
+// A pⁿ⁺¹ = b for the non-symmetric PPE: BiCGSTAB with an incomplete LU (ILU(0), threshold ILUT),
+// multigrid (BoomerAMG) or diagonal preconditioner, warm-started; or a direct sparse LU (UMFPACK).
 #pragma once
 
 #include <Eigen/IterativeLinearSolvers>
@@ -9,6 +8,7 @@
 
 #include "bfsph/case_config.hpp"
 #include "scheme/assemble_ppe.hpp"
+#include "scheme/boomeramg_preconditioner.hpp"
 #include "scheme/ilu0_preconditioner.hpp"
 
 namespace bfsph::solver {
@@ -28,6 +28,10 @@ class PpeSolver {
   // factorisation (built here if that solve had nothing to do).
   PpeSolveStats solve_again(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x);
   const std::string& method() const { return method_; }
+  // The next solve() builds its preconditioner afresh (bicgstab_amg with ppe.amg_reuse_steps > 1
+  // may otherwise keep an older one): called after a checkpoint, so that a run restarted from it
+  // takes the same path as far as it can.
+  void rebuild_preconditioner() { amg_age_ = 0; }
 
  private:
   template <class Solver>
@@ -36,6 +40,12 @@ class PpeSolver {
   PpeSolveStats run(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                     bool factorise);
   bool factorised_ = false;  // the last solve() built a preconditioner/factorisation
+  PpeSolveStats solve_amg(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                          bool factorise);
+  int amg_reuse_steps_ = 1;
+  int amg_age_ = 0;         // solves the current hierarchy has served; 0: build one
+  int amg_iterations_ = 0;  // iterations of the first solve with it
+  Eigen::VectorXd amg_start_;
 
   std::string method_;
   double tolerance_;
@@ -43,6 +53,7 @@ class PpeSolver {
   Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilut_;
   Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> bicgstab_diagonal_;
   Eigen::BiCGSTAB<SparseMatrix, Ilu0Preconditioner> bicgstab_ilu0_;
+  Eigen::BiCGSTAB<SparseMatrix, BoomerAmgPreconditioner> bicgstab_amg_;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double, Eigen::ColMajor, int>> umfpack_;
   Eigen::SparseMatrix<double, Eigen::ColMajor, int> column_major_;
 };

@@ -90,8 +90,8 @@ TEST(CaseConfig, MistypedValueIsAnError) {
 
 TEST(CaseConfig, BadChoiceListsTheChoices) {
   const auto msg = error_of(std::string(minimal) + "[ppe]\nsolver = \"cg\"\n");
-  EXPECT_NE(msg.find("ppe.solver = \"cg\" is not one of bicgstab_ilu0 | bicgstab_ilut | "
-                     "bicgstab_diagonal | umfpack"),
+  EXPECT_NE(msg.find("ppe.solver = \"cg\" is not one of bicgstab_ilu0 | bicgstab_amg | "
+                     "bicgstab_ilut | bicgstab_diagonal | umfpack"),
             std::string::npos)
       << msg;
 }

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "bfsph/error.hpp"
+#include "scheme/boomeramg_preconditioner.hpp"
 #include "scheme/ilu0_preconditioner.hpp"
 #include "scheme/solve_ppe.hpp"
 
@@ -74,7 +75,8 @@ TEST(PpeSolver, EverySolverSolvesTheTwoDimensionalPoissonProblem) {
   const Eigen::VectorXd x_true = Eigen::VectorXd::Random(a.rows());
   const Eigen::VectorXd b = a * x_true;
   int iterations_ilu0 = 0, iterations_diagonal = 0;
-  for (const char* name : {"bicgstab_ilu0", "bicgstab_ilut", "bicgstab_diagonal", "umfpack"}) {
+  for (const char* name :
+       {"bicgstab_ilu0", "bicgstab_amg", "bicgstab_ilut", "bicgstab_diagonal", "umfpack"}) {
     PpeConfig config;
     config.solver = name;
     config.tolerance = 1e-10;
@@ -87,6 +89,91 @@ TEST(PpeSolver, EverySolverSolvesTheTwoDimensionalPoissonProblem) {
     if (std::string(name) == "bicgstab_diagonal") iterations_diagonal = stats.iterations;
   }
   EXPECT_LT(2 * iterations_ilu0, iterations_diagonal);
+}
+
+int iterations(const char* name, const SparseMatrix& a) {
+  PpeConfig config;
+  config.solver = name;
+  config.tolerance = 1e-8;
+  PpeSolver solver(config);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(a.rows());
+  return solver.solve(a, b, x).iterations;
+}
+
+// The reason for multigrid: on a grid 16 times larger ILU(0)'s iterations grow about fourfold
+// (they scale with the grid's width), the V-cycle's hardly at all.
+TEST(PpeSolver, MultigridIterationsDoNotGrowWithTheProblemSize) {
+  const auto small = poisson_2d(25), large = poisson_2d(100);
+  const int amg_small = iterations("bicgstab_amg", small);
+  const int amg_large = iterations("bicgstab_amg", large);
+  const int ilu_small = iterations("bicgstab_ilu0", small);
+  const int ilu_large = iterations("bicgstab_ilu0", large);
+  EXPECT_GT(ilu_large, 2 * ilu_small);
+  EXPECT_LE(amg_large, amg_small + 3);
+  EXPECT_LT(amg_large, ilu_large / 2);
+}
+
+TEST(BoomerAmgPreconditioner, BuildsAHierarchyAndReappliesToANewMatrix) {
+  BoomerAmgPreconditioner amg;
+  const auto a = poisson_2d(60);
+  amg.compute(a);
+  ASSERT_EQ(amg.info(), Eigen::Success);
+  EXPECT_GT(amg.levels(), 2);
+  // As a stationary iteration x ← x + M⁻¹(b − A x) the V-cycle converges: five cycles take the
+  // residual down by more than three orders.
+  const Eigen::VectorXd b = a * Eigen::VectorXd::Random(a.rows());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(a.rows());
+  for (int cycle = 0; cycle < 5; ++cycle) x += amg.solve(Eigen::VectorXd(b - a * x));
+  EXPECT_LT((a * x - b).norm(), 1e-3 * b.norm());
+  // A second compute() on another size replaces the hierarchy (the PPE changes every step); in
+  // 1-D the aggressive coarsening makes a cycle weaker (about 0.4 per cycle), hence 8.
+  const auto c = poisson_1d(40);
+  amg.compute(c);
+  ASSERT_EQ(amg.info(), Eigen::Success);
+  EXPECT_EQ(amg.rows(), 40);
+  const Eigen::VectorXd d = c * Eigen::VectorXd::LinSpaced(40, 1.0, 2.0);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(40);
+  for (int cycle = 0; cycle < 8; ++cycle) y += amg.solve(Eigen::VectorXd(d - c * y));
+  EXPECT_LT((c * y - d).norm(), 1e-3 * d.norm());
+}
+
+// ppe.amg_reuse_steps: a hierarchy serves the next, slightly different matrices (each solve
+// still meets the tolerance, by another path than a fresh one), and after
+// rebuild_preconditioner() — what a checkpoint calls — the solve is bit for bit a fresh solver's,
+// which is what lets a restart from that checkpoint follow the same path.
+TEST(PpeSolver, AnAmgHierarchyServesSeveralStepsAndIsRebuiltOnRequest) {
+  const auto base = poisson_2d(40);
+  auto step_matrix = [&](int k) {
+    SparseMatrix a = base;
+    for (int i = 40; i < a.rows(); ++i) a.coeffRef(i, i) += 0.02 * k;
+    return a;
+  };
+  PpeConfig config;
+  config.solver = "bicgstab_amg";
+  config.tolerance = 1e-10;
+  config.amg_reuse_steps = 3;
+  PpeSolver reusing(config);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(base.rows());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(base.rows());
+  for (int k = 0; k < 3; ++k) {
+    const auto a = step_matrix(k);
+    Eigen::VectorXd start = x;
+    reusing.solve(a, b, x);
+    EXPECT_LT((a * x - b).norm() / b.norm(), 1e-9) << "step " << k;
+    if (k > 0) {  // a fresh hierarchy would have given other bits
+      PpeSolver fresh(config);
+      fresh.solve(a, b, start);
+      EXPECT_NE((start - x).norm(), 0.0) << "step " << k;
+    }
+  }
+  reusing.rebuild_preconditioner();
+  const auto a = step_matrix(3);
+  Eigen::VectorXd y = x;
+  reusing.solve(a, b, x);
+  PpeSolver fresh(config);
+  fresh.solve(a, b, y);
+  EXPECT_EQ((x - y).norm(), 0.0);
 }
 
 TEST(PpeSolver, StopsWithAClearErrorWhenTheIterationLimitIsTooLow) {

@@ -1,0 +1,145 @@
+#include "scheme/boomeramg_preconditioner.hpp"
+
+// The C API only: the C++ bindings OpenMPI's mpi.h would pull in need libmpi_cxx.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <HYPRE.h>
+#include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_ls.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <numeric>
+
+namespace bfsph::solver {
+
+namespace {
+
+// MPI and hypre are started once per process, on first use, and stopped at exit: runs with
+// another solver never pay the start-up (about 0.5 s for a singleton rank here).
+void start_hypre() {
+  static const bool started = [] {
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised) {
+      int provided = 0;
+      MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+      std::atexit([] {
+        HYPRE_Finalize();
+        int finalised = 0;
+        MPI_Finalized(&finalised);
+        if (!finalised) MPI_Finalize();
+      });
+    }
+    HYPRE_Init();
+    return true;
+  }();
+  (void)started;
+}
+
+double* local_data(void* ij_vector) {
+  HYPRE_ParVector par = nullptr;
+  HYPRE_IJVectorGetObject(static_cast<HYPRE_IJVector>(ij_vector), reinterpret_cast<void**>(&par));
+  return hypre_VectorData(hypre_ParVectorLocalVector(par));
+}
+
+void* new_vector(int n) {
+  HYPRE_IJVector v = nullptr;
+  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &v);
+  HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(v);
+  HYPRE_IJVectorAssemble(v);
+  return v;
+}
+
+}  // namespace
+
+BoomerAmgPreconditioner::~BoomerAmgPreconditioner() {
+  release();
+}
+
+void BoomerAmgPreconditioner::release() {
+  if (amg_) HYPRE_BoomerAMGDestroy(static_cast<HYPRE_Solver>(amg_));
+  if (matrix_) HYPRE_IJMatrixDestroy(static_cast<HYPRE_IJMatrix>(matrix_));
+  if (rhs_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(rhs_));
+  if (solution_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(solution_));
+  amg_ = matrix_ = rhs_ = solution_ = nullptr;
+}
+
+BoomerAmgPreconditioner& BoomerAmgPreconditioner::setup(int n, const int* outer, const int* inner,
+                                                        const double* values) {
+  start_hypre();
+  if (amg_) HYPRE_BoomerAMGDestroy(static_cast<HYPRE_Solver>(amg_));
+  if (matrix_) HYPRE_IJMatrixDestroy(static_cast<HYPRE_IJMatrix>(matrix_));
+  amg_ = matrix_ = nullptr;
+  if (n != n_ || !rhs_) {
+    if (rhs_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(rhs_));
+    if (solution_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(solution_));
+    rhs_ = new_vector(n);
+    solution_ = new_vector(n);
+    row_index_.resize(static_cast<std::size_t>(n));
+    std::iota(row_index_.begin(), row_index_.end(), 0);
+    row_sizes_.resize(static_cast<std::size_t>(n));
+  }
+  n_ = n;
+  info_ = Eigen::NumericalIssue;
+  for (int i = 0; i < n; ++i) row_sizes_[static_cast<std::size_t>(i)] = outer[i + 1] - outer[i];
+
+  HYPRE_IJMatrix ij = nullptr;
+  HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij);
+  matrix_ = ij;
+  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
+  // Sizing the rows up front avoids hypre's regrowth.
+  HYPRE_IJMatrixSetRowSizes(ij, row_sizes_.data());
+  HYPRE_IJMatrixInitialize(ij);
+  HYPRE_IJMatrixSetValues(ij, n, row_sizes_.data(), row_index_.data(), inner, values);
+  if (HYPRE_IJMatrixAssemble(ij) != 0) return *this;
+  HYPRE_ParCSRMatrix a = nullptr;
+  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&a));
+
+  HYPRE_Solver amg = nullptr;
+  HYPRE_BoomerAMGCreate(&amg);
+  amg_ = amg;
+  HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);  // one V-cycle per application: a preconditioner
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
+  HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+  HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+  HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
+  HYPRE_BoomerAMGSetRelaxType(amg, 3);  // hybrid Gauss–Seidel, forward
+  HYPRE_ParVector b = nullptr, x = nullptr;
+  HYPRE_IJVectorGetObject(static_cast<HYPRE_IJVector>(rhs_), reinterpret_cast<void**>(&b));
+  HYPRE_IJVectorGetObject(static_cast<HYPRE_IJVector>(solution_), reinterpret_cast<void**>(&x));
+  if (HYPRE_BoomerAMGSetup(amg, a, b, x) != 0) {
+    HYPRE_ClearAllErrors();
+    return *this;
+  }
+  info_ = Eigen::Success;
+  return *this;
+}
+
+void BoomerAmgPreconditioner::apply(const double* b, double* x) const {
+  double* hb = local_data(rhs_);
+  double* hx = local_data(solution_);
+  std::copy(b, b + n_, hb);
+  std::fill(hx, hx + n_, 0.0);
+  HYPRE_ParCSRMatrix a = nullptr;
+  HYPRE_IJMatrixGetObject(static_cast<HYPRE_IJMatrix>(matrix_), reinterpret_cast<void**>(&a));
+  HYPRE_ParVector pb = nullptr, px = nullptr;
+  HYPRE_IJVectorGetObject(static_cast<HYPRE_IJVector>(rhs_), reinterpret_cast<void**>(&pb));
+  HYPRE_IJVectorGetObject(static_cast<HYPRE_IJVector>(solution_), reinterpret_cast<void**>(&px));
+  HYPRE_BoomerAMGSolve(static_cast<HYPRE_Solver>(amg_), a, pb, px);
+  HYPRE_ClearAllErrors();  // "did not reach the tolerance" after its one cycle is the intent
+  std::copy(hx, hx + n_, x);
+}
+
+int BoomerAmgPreconditioner::levels() const {
+  if (!amg_) return 0;
+  // hypre 2.26 has no public accessor for it.
+  return hypre_ParAMGDataNumLevels(static_cast<hypre_ParAMGData*>(amg_));
+}
+
+}  // namespace bfsph::solver

@@ -1,0 +1,84 @@
+// M⁻¹ b = one algebraic-multigrid V-cycle on A (hypre BoomerAMG; Henson & Yang, Appl. Numer.
+// Math. 41, 2002): the PPE preconditioner whose iteration count does not grow with the particles.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <vector>
+
+namespace bfsph::solver {
+
+// An Eigen preconditioner (compute/solve) that hands a row-major matrix to hypre's ParCSR format
+// on one MPI rank and applies a single BoomerAMG V-cycle per solve(). ILU(0)'s iterations grow
+// with the particle count (16 at 2·10⁴ particles, 74 at 10⁶ in `make bench`) because it only
+// smooths the error locally; the V-cycle removes the smooth error on coarse levels too.
+// Settings, chosen on PPE matrices of CADAM at dx = 0.01 (1.4·10⁵ rows; README "Performance"):
+// HMIS coarsening with extended+i interpolation (at most 4 entries per row) keeps the coarse
+// operators about as sparse as the 30-neighbour fine one, one level of aggressive coarsening
+// halves the set-up for a few more iterations, and forward hybrid Gauss–Seidel smoothing needs
+// fewer iterations than the symmetric or l1 variants on these non-symmetric rows. MPI is started
+// on first use (a singleton rank when the process was not launched by mpirun).
+class BoomerAmgPreconditioner {
+ public:
+  using Scalar = double;
+  using StorageIndex = int;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
+
+  BoomerAmgPreconditioner() = default;
+  ~BoomerAmgPreconditioner();
+  BoomerAmgPreconditioner(const BoomerAmgPreconditioner&) = delete;
+  BoomerAmgPreconditioner& operator=(const BoomerAmgPreconditioner&) = delete;
+
+  Eigen::Index rows() const { return static_cast<Eigen::Index>(n_); }
+  Eigen::Index cols() const { return rows(); }
+
+  template <class MatrixType>
+  BoomerAmgPreconditioner& analyzePattern(const MatrixType&) {
+    return *this;
+  }
+  template <class MatrixType>
+  BoomerAmgPreconditioner& factorize(const MatrixType& a) {
+    static_assert(MatrixType::IsRowMajor, "BoomerAmgPreconditioner reads rows");
+    if (keep_ && amg_ && a.rows() == n_) return *this;
+    return setup(static_cast<int>(a.rows()), a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr());
+  }
+  template <class MatrixType>
+  BoomerAmgPreconditioner& compute(const MatrixType& a) {
+    return factorize(a);
+  }
+
+  template <typename Rhs, typename Dest>
+  void _solve_impl(const Rhs& b, Dest& x) const {
+    x.resize(b.rows());
+    apply(b.data(), x.data());  // Eigen's Krylov solvers hand over plain vectors
+  }
+
+  template <typename Rhs>
+  Eigen::Solve<BoomerAmgPreconditioner, Rhs> solve(const Eigen::MatrixBase<Rhs>& b) const {
+    return Eigen::Solve<BoomerAmgPreconditioner, Rhs>(*this, b.derived());
+  }
+
+  Eigen::ComputationInfo info() const { return info_; }
+  // While set, compute() keeps the last hierarchy (built from an earlier, similar matrix) as the
+  // preconditioner of the new one instead of rebuilding it.
+  void keep_hierarchy(bool keep) { keep_ = keep; }
+  // Levels of the last hierarchy built (1: the matrix was too small to coarsen).
+  int levels() const;
+
+ private:
+  BoomerAmgPreconditioner& setup(int n, const int* outer, const int* inner, const double* values);
+  void apply(const double* b, double* x) const;
+  void release();
+
+  int n_ = 0;
+  // hypre handles (opaque pointers), kept as void* so this header does not pull in MPI.
+  void* matrix_ = nullptr;  // HYPRE_IJMatrix
+  void* rhs_ = nullptr;     // HYPRE_IJVector
+  void* solution_ = nullptr;
+  void* amg_ = nullptr;  // HYPRE_Solver
+  std::vector<int> row_sizes_, row_index_;
+  bool keep_ = false;
+  Eigen::ComputationInfo info_ = Eigen::Success;
+};
+
+}  // namespace bfsph::solver

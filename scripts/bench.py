@@ -49,9 +49,16 @@ QUICK_SIZES = [("bench_basin", 0.08, 1, 2), ("cadam_bump", 0.04, 1, 2), ("cadam_
 # ppe.solver choice that `bfsph-preprocess --list-parameters` names (so a solver added to
 # common/src/case_config.cpp is benchmarked without editing this file); or a list, or --solvers.
 SOLVERS = None
+# Settings of a solver measured as extra rows: "name+key=value" is ppe.solver = name with
+# ppe.key = value (a variant whose solver is not among the choices is left out).
+SOLVER_VARIANTS = ["bicgstab_amg+amg_reuse_steps=4"]
 KNOWN_SOLVERS = ["bicgstab_ilut", "bicgstab_diagonal", "umfpack"]  # if the listing cannot be read
 TOLERANCES = [1e-8, 1e-6]
 SOLVER_SIZES = [("cadam_bump", 0.04), ("cadam_bump", 0.02), ("cadam_bump", 0.01)]
+# Sizes where only some solvers are measured (the direct and threshold-ILU solves would take
+# minutes per step at 10^6): (case, dx, solvers, tolerances).
+SOLVER_SIZES_SOME = [("bench_basin", 0.01, ["bicgstab_amg", "bicgstab_amg+amg_reuse_steps=4"],
+                      [1e-8])]
 QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
 
 # Saved results of an older measurement method are not reused.
@@ -83,17 +90,19 @@ def parse_particle_counts(preprocess_output: str) -> dict:
     return {"fluid": fluid, "wall": wall, "dummy": dummy, "total": fluid + wall + dummy}
 
 
-def parse_solver_choices(list_parameters_output: str) -> list:
+def parse_solver_choices(list_parameters_output: str, default: bool = False):
     """The ppe.solver choices in `bfsph-preprocess --list-parameters`:
-    '[ppe] ...' then '  solver  (one of a | b | c, default "a")'."""
+    '[ppe] ...' then '  solver  (one of a | b | c, default "a")'; with default=True the default."""
     section = None
     for line in list_parameters_output.splitlines():
         m = re.match(r"\[(\w+)\]", line)
         if m:
             section = m.group(1)
             continue
-        m = re.match(r"\s+solver\s+\(one of ([^,]*),", line)
+        m = re.match(r'\s+solver\s+\(one of ([^,]*), default "([^"]*)"', line)
         if section == "ppe" and m:
+            if default:
+                return m.group(2)
             return [c.strip() for c in m.group(1).split("|") if c.strip()]
     raise ValueError("no ppe.solver choices in the --list-parameters output")
 
@@ -397,11 +406,17 @@ def derive(res: dict, nthreads: int) -> None:
         })
 
 
+def solver_sets(spec: str) -> list:
+    """--set values of a solver spec "name[+key=value...]" (see SOLVER_VARIANTS)."""
+    name, *extras = spec.split("+")
+    return [f'ppe.solver="{name}"'] + [f"ppe.{e}" for e in extras]
+
+
 def solver_result(args, size: dict, solver: str, tol: float, nthreads: int) -> dict:
     case, dx, n = size["case"], size["dx"], size["measured_steps"]
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     tag = f"{solver}-tol{tol:g}"
-    sets = [f'ppe.solver="{solver}"', f"ppe.tolerance={tol:g}"]
+    sets = solver_sets(solver) + [f"ppe.tolerance={tol:g}"]
     log(f"  solver {solver}, tolerance {tol:g}: restarts of 1 and 1+{n} steps on {nthreads} thread(s)")
     preprocess(args, case, dx, base / f"case-{tag}", sets)
     m = measure(args, base / f"case-{tag}", base / f"solver-{tag}", nthreads, n, base / "warmup")
@@ -412,6 +427,7 @@ def solver_result(args, size: dict, solver: str, tol: float, nthreads: int) -> d
         row["error"] = m.get("error", "")
         return row
     row.update({"ppe_solve_seconds_per_step": m["phases_per_step"]["ppe_solve"],
+                "ppe_assembly_seconds_per_step": m["phases_per_step"]["ppe_assembly"],
                 "seconds_per_step": m["seconds_per_step"],
                 "ppe_iterations_mean": m["ppe_iterations_mean"],
                 "ppe_iterations_max": m["ppe_iterations_max"],
@@ -541,6 +557,7 @@ def targets(report: dict) -> list:
                              f"peak RSS {mem / 2**30:.2f} GiB, {large['case']} "
                              f"{large['particles']['fluid']} fluid{marginal})",
                  "value": per_fluid, "met": per_fluid < 1024})
+    rows += solver_targets(report)
     # 5. Projected 40 s CADAM run at dx = 0.02.
     cad = [s for s in sizes if s["case"] == "cadam_bump" and abs(s["dx"] - 0.02) < 1e-12]
     if cad:
@@ -554,6 +571,49 @@ def targets(report: dict) -> list:
                                  f"{pr['window_wall_seconds'] / 60:.0f} min with the measured "
                                  f"window's dt {pr['window_dt_mean']:.2e} s; {p} threads",
                      "value": worst, "met": worst < 600})
+    return rows
+
+
+def solver_targets(report: dict) -> list:
+    """The step-cost targets again for each solver of the comparison other than the default,
+    from its rows (all cores, the default tolerance): per-particle cost from the smallest to the
+    largest size it was measured at, its PPE share nearest 10^5, and the CADAM dx = 0.02
+    projection scaled by its seconds per step."""
+    rows = []
+    comparison = [r for r in report.get("solver_comparison", [])
+                  if "seconds_per_step" in r and r["tolerance"] == 1e-8]
+    by_size = {(s["case"], round(s["dx"], 12)): s for s in report["sizes"]}
+    p = str(report["threads_all"])
+    for solver in dict.fromkeys(r["solver"] for r in comparison):
+        if solver == report.get("default_solver", "bicgstab_ilu0"):
+            continue
+        mine = sorted((r for r in comparison if r["solver"] == solver), key=lambda r: r["total"])
+        if len(mine) >= 2 and mine[-1]["total"] > 5 * mine[0]["total"]:
+            a, b = mine[0], mine[-1]
+            c0, c1 = a["seconds_per_step"] / a["total"], b["seconds_per_step"] / b["total"]
+            change = c1 / c0 - 1
+            rows.append({"target": f"per-particle cost change < 30 %, `{solver}`",
+                         "measured": f"{100 * change:+.0f} % ({a['case']} {a['fluid']} -> "
+                                     f"{b['case']} {b['fluid']} fluid; {c0 * 1e6:.3g} -> "
+                                     f"{c1 * 1e6:.3g} us/particle-step, {p} threads)",
+                         "value": change, "met": abs(change) < 0.30})
+        if "ppe_assembly_seconds_per_step" in mine[0]:
+            r5 = min(mine, key=lambda r: abs(math.log(r["fluid"] / 1e5)))
+            share = (r5["ppe_assembly_seconds_per_step"] + r5["ppe_solve_seconds_per_step"]) / \
+                r5["seconds_per_step"]
+            rows.append({"target": f"PPE share <= 50 % at 10^5, `{solver}`",
+                         "measured": f"{100 * share:.0f} % ({r5['case']} dx = {fmt_dx(r5['dx'])}, "
+                                     f"{r5['fluid']} fluid, {p} threads)",
+                         "value": share, "met": share <= 0.50})
+        cad = [r for r in mine if r["case"] == "cadam_bump" and abs(r["dx"] - 0.02) < 1e-12]
+        size = by_size.get(("cadam_bump", 0.02))
+        if cad and size and "cfl_wall_seconds" in size.get("projection", {}):
+            ratio = cad[0]["seconds_per_step"] / size["runs"][p]["seconds_per_step"]
+            wall = size["projection"]["cfl_wall_seconds"] * ratio
+            rows.append({"target": f"projected CADAM dx = 0.02 run < 10 min, `{solver}`",
+                         "measured": f"{wall / 60:.0f} min (the default's CFL projection times "
+                                     f"{ratio:.2f}, its seconds per step against the default's)",
+                         "value": wall, "met": wall < 600})
     return rows
 
 
@@ -745,6 +805,12 @@ def main(argv=None) -> int:
     args.bin = args.bin.resolve()
     args.out_dir = args.out_dir.resolve()
     sizes = args.sizes or (QUICK_SIZES if args.quick else SIZES)
+    default_solver = "bicgstab_ilu0"
+    try:
+        default_solver = parse_solver_choices(
+            run([args.bin / "bfsph-preprocess", "--list-parameters"]).stdout, default=True)
+    except (RuntimeError, ValueError) as e:
+        log(f"could not read the default solver ({e}); taking {default_solver}")
     if args.solvers:
         solvers = args.solvers.split(",")
     elif SOLVERS is not None:
@@ -756,11 +822,12 @@ def main(argv=None) -> int:
         except (RuntimeError, ValueError) as e:
             log(f"could not read the solver list ({e}); using {KNOWN_SOLVERS}")
             solvers = KNOWN_SOLVERS
+        solvers += [v for v in SOLVER_VARIANTS if v.split("+")[0] in solvers]
     tolerances = [float(t) for t in args.tolerances.split(",")] if args.tolerances else TOLERANCES
     if args.solver_sizes is not None:
         solver_sizes = [(c, float(d)) for c, d in (x.split(":") for x in args.solver_sizes.split(",") if x)]
     else:
-        solver_sizes = QUICK_SOLVER_SIZES if args.quick else SOLVER_SIZES
+        solver_sizes = QUICK_SOLVER_SIZES if args.quick else SOLVER_SIZES + SOLVER_SIZES_SOME
     if not Path("/usr/bin/time").exists():
         print("bench: /usr/bin/time is missing (Debian package `time`; run scripts/install-deps.sh)",
               file=sys.stderr)
@@ -776,7 +843,7 @@ def main(argv=None) -> int:
     report = {"command": command.strip(), "json": rel(args.report.with_suffix(".json")),
               "started_utc": utc_now(),
               "machine": machine_info(), "git": git_info(), "threads_all": args.threads,
-              "solvers": solvers, "tolerances": tolerances, "sizes": [], "solver_comparison": []}
+              "solvers": solvers, "default_solver": default_solver, "tolerances": tolerances, "sizes": [], "solver_comparison": []}
     args.out_dir.mkdir(parents=True, exist_ok=True)
     previous = {}
     if args.reuse and args.report.with_suffix(".json").exists():
@@ -801,14 +868,16 @@ def main(argv=None) -> int:
         saved.write_text(json.dumps(r, indent=1) + "\n")
         report["sizes"].append(r)
     by_key = {(s["case"], round(s["dx"], 12)): s for s in report["sizes"]}
-    for case, dx in solver_sizes:
+    for case, dx, *some in solver_sizes:
         s = by_key.get((case, round(dx, 12)))
+        size_solvers = [v for v in some[0] if v in solvers] if some else solvers
+        size_tolerances = some[1] if some else tolerances
         if s is None:
             log(f"solver comparison: {case} dx = {dx:g} is not among the sizes; skipped")
             continue
         log(f"solver comparison at {case} dx = {fmt_dx(dx)}")
-        for solver in solvers:
-            for tol in tolerances:
+        for solver in size_solvers:
+            for tol in size_tolerances:
                 old = [r for r in previous.get("solver_comparison", [])
                        if r.get("method") == METHOD and (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
                            r["steps"]) == (case, round(dx, 12), solver, tol, args.threads,

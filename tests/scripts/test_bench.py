@@ -75,6 +75,36 @@ class Parsing(unittest.TestCase):
                           "Eigen::IncompleteLUT<double, int>::factorize<X>"])
         self.assertEqual((rows[2]["children"], rows[2]["self"]), (31.87, 24.87))
 
+    def test_solver_variant_sets(self):
+        self.assertEqual(bench.solver_sets("umfpack"), ['ppe.solver="umfpack"'])
+        self.assertEqual(bench.solver_sets("bicgstab_amg+amg_reuse_steps=4"),
+                         ['ppe.solver="bicgstab_amg"', "ppe.amg_reuse_steps=4"])
+
+    def test_solver_targets_for_a_non_default_solver(self):
+        def row(case, dx, fluid, total, s_step, solve, asm=0.01):
+            return {"case": case, "dx": dx, "fluid": fluid, "total": total, "solver": "amg",
+                    "tolerance": 1e-8, "seconds_per_step": s_step,
+                    "ppe_solve_seconds_per_step": solve, "ppe_assembly_seconds_per_step": asm}
+        report = {"threads_all": 2, "default_solver": "ilu0", "sizes": [
+                      {"case": "cadam_bump", "dx": 0.02, "runs": {"2": {"seconds_per_step": 0.2}},
+                       "projection": {"cfl_wall_seconds": 1000.0}}],
+                  "solver_comparison": [
+                      row("cadam_bump", 0.04, 8000, 10000, 0.02, 0.01),
+                      row("cadam_bump", 0.02, 32000, 40000, 0.1, 0.03),
+                      row("cadam_bump", 0.01, 120000, 140000, 0.35, 0.1, 0.05),
+                      row("bench_basin", 0.01, 980000, 1000000, 2.4, 1.0),
+                      dict(row("cadam_bump", 0.04, 8000, 10000, 0.5, 0.4), solver="ilu0")]}
+        rows = {r["target"]: r for r in bench.solver_targets(report)}
+        cost = rows["per-particle cost change < 30 %, `amg`"]
+        self.assertAlmostEqual(cost["value"], 2.4 / 1e6 / (0.02 / 1e4) - 1)  # +20 %
+        self.assertTrue(cost["met"])
+        share = rows["PPE share <= 50 % at 10^5, `amg`"]
+        self.assertAlmostEqual(share["value"], 0.15 / 0.35)
+        cadam = rows["projected CADAM dx = 0.02 run < 10 min, `amg`"]
+        self.assertAlmostEqual(cadam["value"], 1000.0 * 0.1 / 0.2)
+        self.assertTrue(cadam["met"])
+        self.assertFalse(any("`ilu0`" in t for t in rows))  # the default has its own rows
+
     def test_solver_choices(self):
         text = ("[time]  — time integration\n"
                 "  solver  (one of not | this, default \"not\")\n"
@@ -83,6 +113,7 @@ class Parsing(unittest.TestCase):
                 "  solver  (one of bicgstab_ilut | bicgstab_ilu0 | umfpack, default \"bicgstab_ilut\")\n")
         self.assertEqual(bench.parse_solver_choices(text),
                          ["bicgstab_ilut", "bicgstab_ilu0", "umfpack"])
+        self.assertEqual(bench.parse_solver_choices(text, default=True), "bicgstab_ilut")
         with self.assertRaises(ValueError):
             bench.parse_solver_choices("[ppe]\n  alpha  (real)\n")
 

@@ -412,8 +412,20 @@ def solver_sets(spec: str) -> list:
     return [f'ppe.solver="{name}"'] + [f"ppe.{e}" for e in extras]
 
 
+def solver_steps(spec: str, n: int) -> int:
+    """Measured steps for a solver spec: with amg_reuse_steps = K a multiple of K, so that the
+    window (steps 2 .. n+1 after a restart, which builds at step 1) holds its share of rebuilds."""
+    for extra in spec.split("+")[1:]:
+        key, _, value = extra.partition("=")
+        if key == "amg_reuse_steps":
+            k = int(value)
+            return k * math.ceil(n / k)
+    return n
+
+
 def solver_result(args, size: dict, solver: str, tol: float, nthreads: int) -> dict:
-    case, dx, n = size["case"], size["dx"], size["measured_steps"]
+    case, dx = size["case"], size["dx"]
+    n = solver_steps(solver, size["measured_steps"])
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     tag = f"{solver}-tol{tol:g}"
     sets = solver_sets(solver) + [f"ppe.tolerance={tol:g}"]
@@ -726,7 +738,10 @@ def markdown(report: dict) -> str:
     L.append("## PPE solvers\n")
     L.append("The same N steps (1+N minus 1, restarted from the same warm-up checkpoint), "
              f"{p} threads, `--set ppe.solver=... --set ppe.tolerance=...`. Solvers: "
-             + ", ".join(f"`{s}`" for s in report["solvers"]) + ".\n")
+             + ", ".join(f"`{s}`" for s in report["solvers"]) + ". A `+key=value` solver is that "
+             "solver with `ppe.key = value`; with `amg_reuse_steps = K` N is rounded up to a "
+             "multiple of K, so that the measured steps hold their share of hierarchy builds "
+             "(the 1-step restart builds one; every K-th step after it builds the next).\n")
     L.append("| case | dx | fluid | solver | tolerance | ppe_solve s/step | PPE it/step (max) "
              "| max residual | s/step | peak RSS [MiB] |")
     L.append("|---|---|---|---|---|---|---|---|---|---|")
@@ -881,11 +896,12 @@ def main(argv=None) -> int:
                 old = [r for r in previous.get("solver_comparison", [])
                        if r.get("method") == METHOD and (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
                            r["steps"]) == (case, round(dx, 12), solver, tol, args.threads,
-                                           s["measured_steps"])]
+                                           solver_steps(solver, s["measured_steps"]))]
                 saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / f"solver-{solver}-tol{tol:g}.json"
                 if args.reuse and saved.exists():
                     row = json.loads(saved.read_text())
-                    if (row["threads"], row["steps"]) != (args.threads, s["measured_steps"]):
+                    if (row["threads"], row["steps"]) != (
+                            args.threads, solver_steps(solver, s["measured_steps"])):
                         row = None
                     elif "reused" not in row:
                         log(f"  solver {solver}, tolerance {tol:g}: reusing {rel(saved)}")

@@ -75,6 +75,11 @@ class Parsing(unittest.TestCase):
                           "Eigen::IncompleteLUT<double, int>::factorize<X>"])
         self.assertEqual((rows[2]["children"], rows[2]["self"]), (31.87, 24.87))
 
+    def test_reusing_variants_measure_whole_reuse_cycles(self):
+        self.assertEqual(bench.solver_steps("bicgstab_ilu0", 3), 3)
+        self.assertEqual(bench.solver_steps("bicgstab_amg+amg_reuse_steps=4", 2), 4)
+        self.assertEqual(bench.solver_steps("bicgstab_amg+amg_reuse_steps=4", 5), 8)
+
     def test_solver_variant_sets(self):
         self.assertEqual(bench.solver_sets("umfpack"), ['ppe.solver="umfpack"'])
         self.assertEqual(bench.solver_sets("bicgstab_amg+amg_reuse_steps=4"),

@@ -6,6 +6,8 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "scheme/eigen_preconditioner.hpp"
+
 namespace bfsph::solver {
 
 // An Eigen preconditioner (compute/solve) that hands a row-major matrix to hypre's ParCSR format
@@ -18,33 +20,20 @@ namespace bfsph::solver {
 // halves the set-up for a few more iterations, and forward hybrid Gauss–Seidel smoothing needs
 // fewer iterations than the symmetric or l1 variants on these non-symmetric rows. MPI is started
 // on first use (a singleton rank when the process was not launched by mpirun).
-class BoomerAmgPreconditioner {
+class BoomerAmgPreconditioner : public EigenPreconditioner<BoomerAmgPreconditioner> {
  public:
-  using Scalar = double;
-  using StorageIndex = int;
-  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
-
   BoomerAmgPreconditioner() = default;
   ~BoomerAmgPreconditioner();
   BoomerAmgPreconditioner(const BoomerAmgPreconditioner&) = delete;
   BoomerAmgPreconditioner& operator=(const BoomerAmgPreconditioner&) = delete;
 
   Eigen::Index rows() const { return static_cast<Eigen::Index>(n_); }
-  Eigen::Index cols() const { return rows(); }
 
-  template <class MatrixType>
-  BoomerAmgPreconditioner& analyzePattern(const MatrixType&) {
-    return *this;
-  }
   template <class MatrixType>
   BoomerAmgPreconditioner& factorize(const MatrixType& a) {
     static_assert(MatrixType::IsRowMajor, "BoomerAmgPreconditioner reads rows");
     if (keep_ && amg_ && a.rows() == n_) return *this;
     return setup(static_cast<int>(a.rows()), a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr());
-  }
-  template <class MatrixType>
-  BoomerAmgPreconditioner& compute(const MatrixType& a) {
-    return factorize(a);
   }
 
   template <typename Rhs, typename Dest>
@@ -53,12 +42,6 @@ class BoomerAmgPreconditioner {
     apply(b.data(), x.data());  // Eigen's Krylov solvers hand over plain vectors
   }
 
-  template <typename Rhs>
-  Eigen::Solve<BoomerAmgPreconditioner, Rhs> solve(const Eigen::MatrixBase<Rhs>& b) const {
-    return Eigen::Solve<BoomerAmgPreconditioner, Rhs>(*this, b.derived());
-  }
-
-  Eigen::ComputationInfo info() const { return info_; }
   // While set, compute() keeps the last hierarchy (built from an earlier, similar matrix) as the
   // preconditioner of the new one instead of rebuilding it.
   void keep_hierarchy(bool keep) { keep_ = keep; }
@@ -78,7 +61,6 @@ class BoomerAmgPreconditioner {
   void* amg_ = nullptr;  // HYPRE_Solver
   std::vector<int> row_sizes_, row_index_;
   bool keep_ = false;
-  Eigen::ComputationInfo info_ = Eigen::Success;
 };
 
 }  // namespace bfsph::solver

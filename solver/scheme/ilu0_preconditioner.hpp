@@ -6,6 +6,8 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "scheme/eigen_preconditioner.hpp"
+
 namespace bfsph::solver {
 
 // An Eigen preconditioner (analyzePattern/factorize/compute/solve) for a row-major matrix with
@@ -15,32 +17,16 @@ namespace bfsph::solver {
 // keeps the strongest (vertical) couplings inside the factors. The factors have A's pattern, so
 // they read A's index arrays rather than copying them: A must stay unchanged while this
 // preconditioner is used (as the iterative solver it serves requires anyway).
-class Ilu0Preconditioner {
+class Ilu0Preconditioner : public EigenPreconditioner<Ilu0Preconditioner> {
  public:
-  using Scalar = double;
-  using StorageIndex = int;
-  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
-  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
-
   Ilu0Preconditioner() = default;
 
   Eigen::Index rows() const { return static_cast<Eigen::Index>(diagonal_.size()); }
-  Eigen::Index cols() const { return rows(); }
 
-  // Templates, so that the Ref<const Matrix> an Eigen solver hands over is read in place: a
-  // conversion to Matrix would be a temporary copy whose index arrays die on return.
-  template <class MatrixType>
-  Ilu0Preconditioner& analyzePattern(const MatrixType&) {
-    return *this;
-  }
   template <class MatrixType>
   Ilu0Preconditioner& factorize(const MatrixType& a) {
     return factorize(static_cast<std::size_t>(a.rows()), a.outerIndexPtr(), a.innerIndexPtr(),
                      a.valuePtr(), static_cast<std::size_t>(a.nonZeros()));
-  }
-  template <class MatrixType>
-  Ilu0Preconditioner& compute(const MatrixType& a) {
-    return factorize(a);
   }
 
   template <typename Rhs, typename Dest>
@@ -48,13 +34,6 @@ class Ilu0Preconditioner {
     x = b;
     apply(x.data());
   }
-
-  template <typename Rhs>
-  Eigen::Solve<Ilu0Preconditioner, Rhs> solve(const Eigen::MatrixBase<Rhs>& b) const {
-    return Eigen::Solve<Ilu0Preconditioner, Rhs>(*this, b.derived());
-  }
-
-  Eigen::ComputationInfo info() const { return info_; }
 
  private:
   Ilu0Preconditioner& factorize(std::size_t n, const int* outer, const int* inner,
@@ -67,7 +46,6 @@ class Ilu0Preconditioner {
   std::vector<double> values_;
   std::vector<int> diagonal_;  // position of a_ii in values_
   std::vector<int> position_;  // scratch: where column j sits in the current row, or -1
-  Eigen::ComputationInfo info_ = Eigen::Success;
 };
 
 }  // namespace bfsph::solver

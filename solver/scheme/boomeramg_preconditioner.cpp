@@ -16,9 +16,12 @@ namespace bfsph::solver {
 
 namespace {
 
-// MPI and hypre are started once per process, on first use, and stopped at exit: runs with
-// another solver never pay the start-up (about 0.5 s for a singleton rank here).
-void start_hypre() {
+double* local_data(void* ij_vector);
+
+}  // namespace
+
+// Runs with another solver never pay the start-up (about 0.5 s for a singleton rank here).
+void start_multigrid_runtime() {
   static const bool started = [] {
     int initialised = 0;
     MPI_Initialized(&initialised);
@@ -37,6 +40,8 @@ void start_hypre() {
   }();
   (void)started;
 }
+
+namespace {
 
 double* local_data(void* ij_vector) {
   HYPRE_ParVector par = nullptr;
@@ -69,7 +74,7 @@ void BoomerAmgPreconditioner::release() {
 
 BoomerAmgPreconditioner& BoomerAmgPreconditioner::setup(int n, const int* outer, const int* inner,
                                                         const double* values) {
-  start_hypre();
+  start_multigrid_runtime();
   if (amg_) HYPRE_BoomerAMGDestroy(static_cast<HYPRE_Solver>(amg_));
   if (matrix_) HYPRE_IJMatrixDestroy(static_cast<HYPRE_IJMatrix>(matrix_));
   amg_ = matrix_ = nullptr;

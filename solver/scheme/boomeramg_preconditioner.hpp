@@ -10,6 +10,13 @@
 
 namespace bfsph::solver {
 
+// Starts MPI (a singleton rank unless launched by mpirun) and hypre, once per process, and
+// registers their shutdown at exit. MPI_Init forks a helper, which leaves every page the process
+// has written copy-on-write until it is written again: called before the particle and pair
+// arrays exist, that costs nothing; on the first solve it cost one page fault per page of them
+// (at 10⁶ particles about a second, which the first measurements charged to the step).
+void start_multigrid_runtime();
+
 // An Eigen preconditioner (compute/solve) that hands a row-major matrix to hypre's ParCSR format
 // on one MPI rank and applies a single BoomerAMG V-cycle per solve(). ILU(0)'s iterations grow
 // with the particle count (16 at 2·10⁴ particles, 74 at 10⁶ in `make bench`) because it only

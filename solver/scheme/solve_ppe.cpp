@@ -20,6 +20,7 @@ PpeSolver::PpeSolver(const PpeConfig& config)
   bicgstab_ilut_.setMaxIterations(max_iterations_);
   bicgstab_ilu0_.setTolerance(tolerance_);
   bicgstab_ilu0_.setMaxIterations(max_iterations_);
+  if (method_ == "bicgstab_amg") start_multigrid_runtime();
   bicgstab_amg_.setTolerance(tolerance_);
   bicgstab_amg_.setMaxIterations(max_iterations_);
   bicgstab_diagonal_.setTolerance(tolerance_);

@@ -26,7 +26,7 @@ void start_multigrid_runtime();
 // operators about as sparse as the 30-neighbour fine one, one level of aggressive coarsening
 // halves the set-up for a few more iterations, and forward hybrid Gauss–Seidel smoothing needs
 // fewer iterations than the symmetric or l1 variants on these non-symmetric rows. MPI is started
-// on first use (a singleton rank when the process was not launched by mpirun).
+// by start_multigrid_runtime() (PpeSolver calls it when built) or else on the first compute().
 class BoomerAmgPreconditioner : public EigenPreconditioner<BoomerAmgPreconditioner> {
  public:
   BoomerAmgPreconditioner() = default;

@@ -588,7 +588,7 @@ def targets(report: dict) -> list:
 
 def solver_targets(report: dict) -> list:
     """The step-cost targets again for each solver of the comparison other than the default,
-    from its rows (all cores, the default tolerance): per-particle cost from the smallest to the
+    from its rows (all cores, tolerance 1e-8, ppe.tolerance's default): per-particle cost from the smallest to the
     largest size it was measured at, its PPE share nearest 10^5, and the CADAM dx = 0.02
     projection scaled by its seconds per step."""
     rows = []
@@ -820,24 +820,20 @@ def main(argv=None) -> int:
     args.bin = args.bin.resolve()
     args.out_dir = args.out_dir.resolve()
     sizes = args.sizes or (QUICK_SIZES if args.quick else SIZES)
-    default_solver = "bicgstab_ilu0"
+    # The solver choices and the default, from one listing of the parameters.
+    default_solver, choices = "bicgstab_ilu0", KNOWN_SOLVERS
     try:
-        default_solver = parse_solver_choices(
-            run([args.bin / "bfsph-preprocess", "--list-parameters"]).stdout, default=True)
+        listing = run([args.bin / "bfsph-preprocess", "--list-parameters"]).stdout
+        default_solver = parse_solver_choices(listing, default=True)
+        choices = parse_solver_choices(listing)
     except (RuntimeError, ValueError) as e:
-        log(f"could not read the default solver ({e}); taking {default_solver}")
+        log(f"could not read the solver list ({e}); using {KNOWN_SOLVERS}, default {default_solver}")
     if args.solvers:
         solvers = args.solvers.split(",")
     elif SOLVERS is not None:
         solvers = list(SOLVERS)
     else:
-        try:
-            solvers = parse_solver_choices(
-                run([args.bin / "bfsph-preprocess", "--list-parameters"]).stdout)
-        except (RuntimeError, ValueError) as e:
-            log(f"could not read the solver list ({e}); using {KNOWN_SOLVERS}")
-            solvers = KNOWN_SOLVERS
-        solvers += [v for v in SOLVER_VARIANTS if v.split("+")[0] in solvers]
+        solvers = list(choices) + [v for v in SOLVER_VARIANTS if v.split("+")[0] in choices]
     tolerances = [float(t) for t in args.tolerances.split(",")] if args.tolerances else TOLERANCES
     if args.solver_sizes is not None:
         solver_sizes = [(c, float(d)) for c, d in (x.split(":") for x in args.solver_sizes.split(",") if x)]

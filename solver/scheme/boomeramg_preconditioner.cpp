@@ -16,7 +16,20 @@ namespace bfsph::solver {
 
 namespace {
 
-double* local_data(void* ij_vector);
+double* local_data(void* ij_vector) {
+  HYPRE_ParVector par = nullptr;
+  HYPRE_IJVectorGetObject(static_cast<HYPRE_IJVector>(ij_vector), reinterpret_cast<void**>(&par));
+  return hypre_VectorData(hypre_ParVectorLocalVector(par));
+}
+
+void* new_vector(int n) {
+  HYPRE_IJVector v = nullptr;
+  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &v);
+  HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(v);
+  HYPRE_IJVectorAssemble(v);
+  return v;
+}
 
 }  // namespace
 
@@ -41,46 +54,29 @@ void start_multigrid_runtime() {
   (void)started;
 }
 
-namespace {
-
-double* local_data(void* ij_vector) {
-  HYPRE_ParVector par = nullptr;
-  HYPRE_IJVectorGetObject(static_cast<HYPRE_IJVector>(ij_vector), reinterpret_cast<void**>(&par));
-  return hypre_VectorData(hypre_ParVectorLocalVector(par));
-}
-
-void* new_vector(int n) {
-  HYPRE_IJVector v = nullptr;
-  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &v);
-  HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
-  HYPRE_IJVectorInitialize(v);
-  HYPRE_IJVectorAssemble(v);
-  return v;
-}
-
-}  // namespace
-
 BoomerAmgPreconditioner::~BoomerAmgPreconditioner() {
   release();
 }
 
-void BoomerAmgPreconditioner::release() {
+void BoomerAmgPreconditioner::release_hierarchy() {
   if (amg_) HYPRE_BoomerAMGDestroy(static_cast<HYPRE_Solver>(amg_));
   if (matrix_) HYPRE_IJMatrixDestroy(static_cast<HYPRE_IJMatrix>(matrix_));
+  amg_ = matrix_ = nullptr;
+}
+
+void BoomerAmgPreconditioner::release() {
+  release_hierarchy();
   if (rhs_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(rhs_));
   if (solution_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(solution_));
-  amg_ = matrix_ = rhs_ = solution_ = nullptr;
+  rhs_ = solution_ = nullptr;
 }
 
 BoomerAmgPreconditioner& BoomerAmgPreconditioner::setup(int n, const int* outer, const int* inner,
                                                         const double* values) {
   start_multigrid_runtime();
-  if (amg_) HYPRE_BoomerAMGDestroy(static_cast<HYPRE_Solver>(amg_));
-  if (matrix_) HYPRE_IJMatrixDestroy(static_cast<HYPRE_IJMatrix>(matrix_));
-  amg_ = matrix_ = nullptr;
+  release_hierarchy();
   if (n != n_ || !rhs_) {
-    if (rhs_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(rhs_));
-    if (solution_) HYPRE_IJVectorDestroy(static_cast<HYPRE_IJVector>(solution_));
+    release();
     rhs_ = new_vector(n);
     solution_ = new_vector(n);
     row_index_.resize(static_cast<std::size_t>(n));

@@ -58,7 +58,8 @@ class BoomerAmgPreconditioner : public EigenPreconditioner<BoomerAmgPrecondition
  private:
   BoomerAmgPreconditioner& setup(int n, const int* outer, const int* inner, const double* values);
   void apply(const double* b, double* x) const;
-  void release();
+  void release_hierarchy();  // the matrix copy and the levels
+  void release();            // and the work vectors
 
   int n_ = 0;
   // hypre handles (opaque pointers), kept as void* so this header does not pull in MPI.

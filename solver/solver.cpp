@@ -20,6 +20,7 @@
 #include "scheme/blow_up_guard.hpp"
 #include "scheme/corrector.hpp"
 #include "scheme/number_density.hpp"
+#include "scheme/pair_collision.hpp"
 #include "scheme/particle_motion.hpp"
 #include "scheme/particle_shifting.hpp"
 #include "scheme/predictor.hpp"
@@ -517,6 +518,13 @@ void Solver::correct(double dt) {
   energy_budget_.pressure +=
       kinetic_change(pa.u, pa.v) +
       potential_energy_change(pa.kind, volume_, constants_.rho, constants_.g * dt, pa.v, {}, {});
+  if (config_.collision.distance > 0) {
+    const CollisionInputs collide{pa.kind, bed_.y, volume_,
+                                  config_.collision.distance * constants_.dx,
+                                  config_.collision.restitution};
+    collisions_ += pair_collision(neighbours_, collide, scratch_a_, scratch_b_, pa.u, pa.v);
+    energy_budget_.collision += kinetic_change(pa.u, pa.v);
+  }
   bed_contacts_ +=
       bed_contact(pa.kind, state_.free_surface, pa.zeta, bed_.dh, 0.5 * constants_.dx, pa.u, pa.v);
   energy_budget_.bed_contact += kinetic_change(pa.u, pa.v);
@@ -628,7 +636,8 @@ void Solver::finish(const std::string& status) {
      << static_cast<double>(state_.particles.size()) * steps_this_run_ /
             std::max(1e-9, summary.wall_seconds)
      << " particle-steps/s); wall corrections " << wall_corrections_ << ", bed contacts "
-     << bed_contacts_ << ", non-elliptic PPE rows given Morris weights " << ppe_rows_replaced_
+     << bed_contacts_ << ", pair collisions " << collisions_
+     << ", non-elliptic PPE rows given Morris weights " << ppe_rows_replaced_
      << ", viscous rows limited " << viscous_rows_limited_ << ", particle reorderings "
      << reorderings_ << "; peak memory " << std::fixed << std::setprecision(1)
      << static_cast<double>(summary.peak_rss_bytes) / (1 << 20) << " MiB (" << std::setprecision(0)

@@ -119,6 +119,7 @@ class Solver {
   PpeSolveStats last_ppe_;
   std::size_t wall_corrections_ = 0;
   std::size_t bed_contacts_ = 0;
+  std::size_t collisions_ = 0;
   std::size_t ppe_rows_replaced_ = 0;
   std::size_t viscous_rows_limited_ = 0;  // predict_velocity's stability limit, summed
 

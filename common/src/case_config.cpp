@@ -222,6 +222,22 @@ const ParameterTable<ShiftingConfig>& shifting_table() {
   return t;
 }
 
+const ParameterTable<CollisionConfig>& collision_table() {
+  static const auto t =
+      ParameterTable<CollisionConfig>("collision",
+                                      "inelastic collision of close fluid pairs (Koshizuka et al. "
+                                      "1998)")
+          // Koshizuka et al.'s 0.5 and 0.2. On: the CADAM bore at dx = 0.04 and the seed case
+          // at dx = 0.01 and 0.005 run their full time, where without it each stopped on a pair
+          // kick; the dam break fronts and still water are unchanged (case READMEs).
+          .real("distance", &CollisionConfig::distance, 0.5, 0.0, 1.0,
+                "fluid pairs closer than this fraction of dx that approach each other collide; "
+                "0 = off")
+          .real("restitution", &CollisionConfig::restitution, 0.2, 0.0, 1.0,
+                "share of a colliding pair's approach speed it keeps, reversed (0 = inelastic)");
+  return t;
+}
+
 const ParameterTable<GuardConfig>& guard_table() {
   // E = Σ ρV(|u|²/2 + g(y − y_bed,min)) of the fluid. With no inflow and a fixed bed it can only
   // fall; a rise is the scheme's error (measured: +3 % to +10 % in a dam break at L/dx = 60 to
@@ -384,8 +400,8 @@ CaseConfig parse_root(const toml::value& root, const std::string& name,
                       const std::filesystem::path& base_dir, bool check_paths) {
   ReadContext ctx{name, base_dir, "", check_paths};
   static const std::set<std::string> sections = {
-      "case",     "geometry", "particles", "physics", "time",      "ppe", "free_surface",
-      "shifting", "guard",    "fluid",     "gauge",   "reference", "plot"};
+      "case",     "geometry",  "particles", "physics", "time",  "ppe",       "free_surface",
+      "shifting", "collision", "guard",     "fluid",   "gauge", "reference", "plot"};
   for (const auto& [key, value] : root.as_table()) {
     if (!sections.count(key)) {
       std::string list;
@@ -403,6 +419,7 @@ CaseConfig parse_root(const toml::value& root, const std::string& name,
   read_section(root, ppe_table(), c.ppe, ctx);
   read_section(root, free_surface_table(), c.free_surface, ctx);
   read_section(root, shifting_table(), c.shifting, ctx);
+  read_section(root, collision_table(), c.collision, ctx);
   read_section(root, guard_table(), c.guard, ctx);
   c.fluid = read_array(root, fluid_table(), ctx);
   c.gauges = read_array(root, gauge_table(), ctx);
@@ -494,6 +511,7 @@ std::string resolved_toml(const CaseConfig& c) {
   section(ppe_table(), c.ppe);
   section(free_surface_table(), c.free_surface);
   section(shifting_table(), c.shifting);
+  section(collision_table(), c.collision);
   section(guard_table(), c.guard);
   array(fluid_table(), c.fluid);
   array(gauge_table(), c.gauges);
@@ -511,6 +529,7 @@ void describe_parameters(std::ostream& os) {
   ppe_table().describe(os, "[ppe]");
   free_surface_table().describe(os, "[free_surface]");
   shifting_table().describe(os, "[shifting]");
+  collision_table().describe(os, "[collision]");
   guard_table().describe(os, "[guard]");
   fluid_table().describe(os, "[[fluid]]");
   gauge_table().describe(os, "[[gauge]]");

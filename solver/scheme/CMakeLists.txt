@@ -14,6 +14,7 @@ add_library(bfsph_solver STATIC
   cell_order.cpp
   corrector.cpp
   bed_contact.cpp
+  pair_collision.cpp
   particle_shifting.cpp
   particle_motion.cpp
   time_step_size.cpp

@@ -43,8 +43,8 @@ std::string EnergyBudget::describe() const {
   char line[256];
   std::snprintf(line, sizeof line,
                 "pressure %+.4g, shifting %+.4g, viscosity and friction %+.4g, bed contact "
-                "%+.4g, wall clamp %+.4g J/m",
-                pressure, shifting, viscosity, bed_contact, wall_clamp);
+                "%+.4g, collision %+.4g, wall clamp %+.4g J/m",
+                pressure, shifting, viscosity, bed_contact, collision, wall_clamp);
   return line;
 }
 

@@ -30,9 +30,12 @@ struct EnergyBudget {
   double viscosity = 0;    // predictor: viscous term and bed friction
   double pressure = 0;     // corrector + advection of potential energy
   double bed_contact = 0;  // surface particles losing their velocity into the bed
+  double collision = 0;    // close fluid pairs losing their approach speed
   double shifting = 0;     // velocity correction and the displacement's potential energy
   double wall_clamp = 0;   // particles put back inside, their velocity into the wall removed
-  double total() const { return viscosity + pressure + bed_contact + shifting + wall_clamp; }
+  double total() const {
+    return viscosity + pressure + bed_contact + collision + shifting + wall_clamp;
+  }
   std::string describe() const;  // one line: "pressure +1.2, shifting ..."
 };
 

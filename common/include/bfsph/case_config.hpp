@@ -82,6 +82,12 @@ struct ShiftingConfig {
   bool velocity_correction = true;
 };
 
+// Inelastic collision of fluid pairs that come closer than a fraction of dx (MPS's model).
+struct CollisionConfig {
+  double distance = 0.5;     // fraction of dx; 0 = off
+  double restitution = 0.2;  // share of the approach speed kept, reversed
+};
+
 // Conservation limits a run is held to (issue #7): beyond them it stops with the cause named,
 // instead of going on to produce a flow the scheme has invented.
 struct GuardConfig {
@@ -127,6 +133,7 @@ struct CaseConfig {
   PpeConfig ppe;
   FreeSurfaceConfig free_surface;
   ShiftingConfig shifting;
+  CollisionConfig collision;
   GuardConfig guard;
   std::vector<FluidRegionConfig> fluid;
   std::vector<GaugeConfig> gauges;

@@ -485,9 +485,9 @@ TEST(SolveCommand, DensityDriftBeyondTheGuardIsNamed) {
 }
 
 TEST(SolveCommand, EnergyBudgetAccountsForTheEnergyChange) {
-  // The budget's terms (pressure work, shifting, viscosity, bed contact, wall clamp) must add up
-  // to E − E(0) up to the time-integration remainder: 0.15 s of the collapse at L/dx = 20, where
-  // E changes by about 1 % of E(0).
+  // The budget's terms (pressure work, shifting, viscosity, bed contact, collision, wall clamp)
+  // must add up to E − E(0) up to the time-integration remainder: 0.15 s of the collapse at L/dx =
+  // 20, where E changes by about 1 % of E(0).
   testing::TempDir dir;
   const auto out = rigged_case(
       dir, {"particles.dx=0.0073", "time.end=0.15", "time.output_interval=0.05"}, [](CaseData&) {});
@@ -505,7 +505,7 @@ TEST(SolveCommand, EnergyBudgetAccountsForTheEnergyChange) {
   const double gain = number_after("energy ") / 100, e0 = number_after("E(0) = ");
   const double total = number_after("pressure ") + number_after("shifting ") +
                        number_after("viscosity and friction ") + number_after("bed contact ") +
-                       number_after("wall clamp ");
+                       number_after("collision ") + number_after("wall clamp ");
   EXPECT_GT(e0, 60.0);
   EXPECT_GT(std::abs(gain * e0), 0.1) << last;  // the collapse does change E
   EXPECT_NEAR(total, gain * e0, 0.05 * std::abs(gain * e0) + 0.01) << last;

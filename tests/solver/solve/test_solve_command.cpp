@@ -254,8 +254,9 @@ void reverse_fluid_order(const fs::path& out) {
 
 // With and without particle shifting (the shifting step reads the last step's maximum speed), and
 // with particles.reorder_interval on a case whose fluid comes in reverse order: the checkpoint then
-// holds another order than case.h5, and the restart must match its particles to the seeding's.
-enum class RestartVariant { plain, shifting, reordering };
+// holds another order than case.h5, and the restart must match its particles to the seeding's;
+// and with pair collisions made frequent (a collision distance near dx: hundreds in 15 steps).
+enum class RestartVariant { plain, shifting, reordering, collisions };
 class Restart : public ::testing::TestWithParam<RestartVariant> {};
 
 TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
@@ -266,6 +267,7 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
       "particles.dx=0.0073", "time.end=0.04", "time.output_interval=0.01",
       std::string("shifting.enabled=") + (variant == RestartVariant::plain ? "false" : "true")};
   if (variant == RestartVariant::reordering) sets.push_back("particles.reorder_interval=3");
+  if (variant == RestartVariant::collisions) sets.push_back("collision.distance=0.95");
   ASSERT_EQ(preprocess(library_case("dam_break_flat"), a, sets).status, 0);
   ASSERT_EQ(preprocess(library_case("dam_break_flat"), b, sets).status, 0);
   if (variant == RestartVariant::reordering) {
@@ -277,6 +279,13 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
   ASSERT_EQ(ra.status, 0) << ra.output;
   const auto steps_a = H5File::open_read(run_file_path(a)).attribute_int("/", "steps");
   ASSERT_GT(steps_a, 4);
+  if (variant == RestartVariant::collisions) {
+    std::ifstream log(a / "solve.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    const auto at = text.rfind("pair collisions ");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_GT(std::stol(text.substr(at + 16)), 10) << "the variant must exercise the collisions";
+  }
   const std::int64_t k = steps_a / 2;  // stop mid-run, off an output time
 
   const auto rb1 = solve(b, "--quiet --threads 1 --max-steps " + std::to_string(k));
@@ -304,15 +313,17 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(SolveCommand, Restart,
                          ::testing::Values(RestartVariant::plain, RestartVariant::shifting,
-                                           RestartVariant::reordering),
+                                           RestartVariant::reordering, RestartVariant::collisions),
                          [](const auto& info) {
                            switch (info.param) {
                              case RestartVariant::plain:
                                return "WithoutShifting";
                              case RestartVariant::shifting:
                                return "WithShifting";
-                             default:
+                             case RestartVariant::reordering:
                                return "WithReordering";
+                             default:
+                               return "WithCollisions";
                            }
                          });
 

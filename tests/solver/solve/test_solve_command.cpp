@@ -54,6 +54,18 @@ std::string run_status(const fs::path& out) {
   return H5File::open_read(run_file_path(out)).attribute_text("/", "status");
 }
 
+std::string solve_log(const fs::path& out) {
+  std::ifstream log(out / "solve.log");
+  return {std::istreambuf_iterator<char>(log), {}};
+}
+
+// A count from the end-of-run line of solve.log ("pair collisions 12, ..."); -1 if absent.
+long logged_count(const fs::path& out, const std::string& label) {
+  std::smatch m;
+  const auto text = solve_log(out);
+  return std::regex_search(text, m, std::regex(label + " ([0-9]+)")) ? std::stol(m[1]) : -1;
+}
+
 // Every snapshot must read back; returns them in output order.
 std::vector<Snapshot> read_all_snapshots(const fs::path& out) {
   std::vector<Snapshot> snaps;
@@ -280,11 +292,7 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
   const auto steps_a = H5File::open_read(run_file_path(a)).attribute_int("/", "steps");
   ASSERT_GT(steps_a, 4);
   if (variant == RestartVariant::collisions) {
-    std::ifstream log(a / "solve.log");
-    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-    const auto at = text.rfind("pair collisions ");
-    ASSERT_NE(at, std::string::npos);
-    EXPECT_GT(std::stol(text.substr(at + 16)), 10) << "the variant must exercise the collisions";
+    EXPECT_GT(logged_count(a, "pair collisions"), 10) << "the variant must exercise the collisions";
   }
   const std::int64_t k = steps_a / 2;  // stop mid-run, off an output time
 
@@ -353,11 +361,7 @@ TEST(SolveCommand, ReorderingMakesTheRunIndependentOfTheOrderTheParticlesCameIn)
     ASSERT_EQ(r.status, 0) << r.output;
   }
   // The reversed fluid is put back in the first step at the latest.
-  std::ifstream log_b(b / "solve.log");
-  const std::string text_b{std::istreambuf_iterator<char>(log_b), {}};
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(text_b, m, std::regex("particle reorderings ([0-9]+)")));
-  EXPECT_GE(std::stoi(m[1]), 1);
+  EXPECT_GE(logged_count(b, "particle reorderings"), 1);
   const auto snaps_a = read_all_snapshots(a), snaps_b = read_all_snapshots(b),
              snaps_c = read_all_snapshots(c);
   ASSERT_EQ(snaps_a.size(), 4u);
@@ -459,8 +463,7 @@ TEST(SolveCommand, ParticleLeavingTheDomainIsNamed) {
       << "expected particle id " << id << " in:\n"
       << r.output;
   // solve.log keeps what the particle saw: itself first, then its neighbours.
-  std::ifstream log(out / "solve.log");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const auto text = solve_log(out);
   const auto at = text.find("neighbourhood of the failing particle");
   ASSERT_NE(at, std::string::npos) << text;
   EXPECT_NE(text.find("id " + std::to_string(id) + " kind 0", at), std::string::npos) << text;
@@ -529,8 +532,7 @@ TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {
   const auto out = rigged_case(dir, tiny_dam_break, [](CaseData&) {});
   ASSERT_EQ(solve(out, "--quiet --threads 1 --max-steps 2").status, 0);
   {
-    std::ifstream log(out / "solve.log");
-    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    const auto text = solve_log(out);
     EXPECT_NE(text.find("energy budget of this run: pressure"), std::string::npos) << text;
   }
   auto state = read_checkpoint(checkpoint_path(out));

@@ -207,17 +207,24 @@ RunOutcome Solver::time_loop() {
             ", " + std::to_string(state_.particles.size()) + " particles, " +
             std::to_string(omp_get_max_threads()) + " threads");
   while (state_.time < end - 1e-12 * std::max(1.0, end)) {
+    remember_restart_point();
     step();
     write_snapshot_if_due();
     const double now = wall_seconds();
     if (now - last_checkpoint_wall_ > config_.time.checkpoint_interval) write_checkpoint_now();
     if (stop_requested() || (options_.max_steps >= 0 && steps_this_run_ >= options_.max_steps)) {
-      write_checkpoint_now();
+      const auto held = write_checkpoint_now();
+      if (held != state_.step)
+        log_.line("checkpoint at step " + std::to_string(held) +
+                  ", where the PPE multigrid hierarchy was last built (ppe.amg_reuse_steps): "
+                  "--restart redoes the " +
+                  std::to_string(state_.step - held) +
+                  " steps after it and takes the same path as an uninterrupted run");
       finish(stop_requested() ? "interrupted" : "stopped after --max-steps");
       return RunOutcome::interrupted;
     }
   }
-  write_checkpoint_now();
+  write_checkpoint_now(true);
   finish("completed");
   return RunOutcome::completed;
 }
@@ -609,11 +616,24 @@ void Solver::write_snapshot_if_due() {
   if (state_.next_output_time <= state_.time) state_.next_output_time = config_.time.end + 1;
 }
 
-void Solver::write_checkpoint_now() {
+void Solver::remember_restart_point() {
+  // Copy-assignment keeps the vectors' storage: no allocation after the first time.
+  if (!ppe_solver_.keeps_between_steps() || !ppe_solver_.builds_next()) return;
+  restart_point_ = state_;
+  restart_point_log_ = step_log_.size();
+}
+
+std::int64_t Solver::write_checkpoint_now(bool at_end) {
   auto t = timers_.scope("output");
-  write_checkpoint(options_.out_dir, state_, step_log_);
-  ppe_solver_.rebuild_preconditioner();
+  // The run goes on with what its solver keeps, whatever was written: a checkpoint changes
+  // nothing in the run, so its wall-clock timing cannot change the results.
+  const bool current = at_end || !ppe_solver_.keeps_between_steps() || ppe_solver_.builds_next();
+  if (current)
+    write_checkpoint(options_.out_dir, state_, step_log_);
+  else
+    write_checkpoint(options_.out_dir, restart_point_, step_log_.first(restart_point_log_));
   last_checkpoint_wall_ = wall_seconds();
+  return current ? state_.step : restart_point_.step;
 }
 
 void Solver::finish(const std::string& status) {

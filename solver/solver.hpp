@@ -64,7 +64,9 @@ class Solver {
   RunOutcome time_loop();
 
   void write_snapshot_if_due();
-  void write_checkpoint_now();
+  void remember_restart_point();
+  // Returns the step the checkpoint holds: with a kept multigrid hierarchy an earlier one.
+  std::int64_t write_checkpoint_now(bool at_end = false);
   void finish(const std::string& status);
   bool finished_ = false;  // finish() was called: run.h5 holds this run's status
   // `what` heads the message: a blow-up, or a conservation limit the run was held to.
@@ -77,6 +79,11 @@ class Solver {
   const SolveOptions options_;
   Constants constants_;
   SolverState state_;
+  // ppe.amg_reuse_steps > 1: the state before the last step whose PPE solve built its
+  // preconditioner afresh, and the step-log length then. A restart can take the uninterrupted
+  // run's path only from such a state, so checkpoints hold it (hierarchies are not saved).
+  SolverState restart_point_;
+  std::size_t restart_point_log_ = 0;
 
   operators::NeighbourList neighbours_;
   operators::Sph2Geometry geometry_;

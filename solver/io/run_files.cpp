@@ -159,6 +159,14 @@ void StepLog::add(std::int64_t step_, double time_, double dt_, int ppe_iteratio
   ppe_residual.push_back(ppe_residual_);
 }
 
+StepLog StepLog::first(std::size_t n) const {
+  n = std::min(n, size());
+  const auto head = [n](const auto& v) {
+    return std::decay_t<decltype(v)>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
+  };
+  return {head(step), head(time), head(dt), head(ppe_iterations), head(ppe_residual)};
+}
+
 void write_run_file(const fs::path& out_dir, const CaseData& case_data,
                     const std::string& resolved_toml, int threads) {
   RunStart s;

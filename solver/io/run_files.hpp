@@ -58,6 +58,7 @@ struct StepLog {
 
   void add(std::int64_t step_, double time_, double dt_, int ppe_iterations_, double ppe_residual_);
   std::size_t size() const { return step.size(); }
+  StepLog first(std::size_t n) const;  // the first n entries
 };
 
 struct RunSummary {

@@ -29,9 +29,15 @@ class PpeSolver {
   PpeSolveStats solve_again(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x);
   const std::string& method() const { return method_; }
   // The next solve() builds its preconditioner afresh (bicgstab_amg with ppe.amg_reuse_steps > 1
-  // may otherwise keep an older one): called after a checkpoint, so that a run restarted from it
-  // takes the same path as far as it can.
+  // may otherwise keep an older one): after the particles were reordered, the old rows are wrong.
   void rebuild_preconditioner() { amg_age_ = 0; }
+  // The next solve() starts from nothing kept, as a new solver's first solve does: a run restarted
+  // from the state before it takes the same path as one that went on.
+  bool builds_next() const {
+    return method_ != "bicgstab_amg" || amg_age_ == 0 || amg_age_ >= amg_reuse_steps_;
+  }
+  // Some solves keep what an earlier one built: not every step is a restart point.
+  bool keeps_between_steps() const { return method_ == "bicgstab_amg" && amg_reuse_steps_ > 1; }
 
  private:
   template <class Solver>

@@ -267,8 +267,10 @@ void reverse_fluid_order(const fs::path& out) {
 // With and without particle shifting (the shifting step reads the last step's maximum speed), and
 // with particles.reorder_interval on a case whose fluid comes in reverse order: the checkpoint then
 // holds another order than case.h5, and the restart must match its particles to the seeding's;
-// and with pair collisions made frequent (a collision distance near dx: hundreds in 15 steps).
-enum class RestartVariant { plain, shifting, reordering, collisions };
+// and with pair collisions made frequent (a collision distance near dx: hundreds in 15 steps);
+// and with a multigrid hierarchy kept for 4 steps, stopped between two builds: the checkpoint then
+// holds the state before the last build, and the restart redoes the steps since.
+enum class RestartVariant { plain, shifting, reordering, collisions, multigrid };
 class Restart : public ::testing::TestWithParam<RestartVariant> {};
 
 TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
@@ -280,6 +282,12 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
       std::string("shifting.enabled=") + (variant == RestartVariant::plain ? "false" : "true")};
   if (variant == RestartVariant::reordering) sets.push_back("particles.reorder_interval=3");
   if (variant == RestartVariant::collisions) sets.push_back("collision.distance=0.95");
+  if (variant == RestartVariant::multigrid) {
+    sets.push_back("ppe.solver=\"bicgstab_amg\"");
+    sets.push_back("ppe.amg_reuse_steps=4");
+  } else {
+    sets.push_back("ppe.amg_reuse_steps=1");  // every step a restart point
+  }
   ASSERT_EQ(preprocess(library_case("dam_break_flat"), a, sets).status, 0);
   ASSERT_EQ(preprocess(library_case("dam_break_flat"), b, sets).status, 0);
   if (variant == RestartVariant::reordering) {
@@ -301,7 +309,14 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
   ASSERT_TRUE(fs::is_regular_file(checkpoint_path(b)));
   EXPECT_EQ(run_status(b), "stopped after --max-steps");
   const auto stopped = read_checkpoint(checkpoint_path(b));
-  EXPECT_EQ(stopped.step, k);
+  if (variant == RestartVariant::multigrid) {
+    EXPECT_LT(stopped.step, k) << "the variant must stop between two hierarchy builds";
+    EXPECT_GT(stopped.step, k - 4);
+    EXPECT_NE(solve_log(b).find("checkpoint at step " + std::to_string(stopped.step)),
+              std::string::npos);
+  } else {
+    EXPECT_EQ(stopped.step, k);
+  }
   const auto before_restart = list_snapshots(b).size();
   ASSERT_GE(before_restart, 1u);
 
@@ -321,7 +336,8 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(SolveCommand, Restart,
                          ::testing::Values(RestartVariant::plain, RestartVariant::shifting,
-                                           RestartVariant::reordering, RestartVariant::collisions),
+                                           RestartVariant::reordering, RestartVariant::collisions,
+                                           RestartVariant::multigrid),
                          [](const auto& info) {
                            switch (info.param) {
                              case RestartVariant::plain:
@@ -330,6 +346,8 @@ INSTANTIATE_TEST_SUITE_P(SolveCommand, Restart,
                                return "WithShifting";
                              case RestartVariant::reordering:
                                return "WithReordering";
+                             case RestartVariant::multigrid:
+                               return "WithAKeptMultigridHierarchy";
                              default:
                                return "WithCollisions";
                            }

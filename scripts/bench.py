@@ -34,14 +34,16 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # (case in geometries/, dx [m], warm-up steps W, measured steps N). Fewer steps at larger sizes
 # keep the whole `make bench` near 20 minutes on a quiet 2-core machine.
+# N = 4: the default solver builds a multigrid hierarchy every 4 steps (ppe.amg_reuse_steps), and
+# the window must hold its share of builds.
 SIZES = [
     ("bench_basin", 0.08, 2, 4),
     ("cadam_bump", 0.04, 2, 4),
-    ("cadam_bump", 0.02, 2, 3),
-    ("bench_basin", 0.04, 2, 3),
-    ("cadam_bump", 0.01, 1, 2),
-    ("bench_basin", 0.02, 1, 3),
-    ("bench_basin", 0.01, 1, 3),
+    ("cadam_bump", 0.02, 2, 4),
+    ("bench_basin", 0.04, 2, 4),
+    ("cadam_bump", 0.01, 1, 4),
+    ("bench_basin", 0.02, 1, 4),
+    ("bench_basin", 0.01, 1, 4),
 ]
 QUICK_SIZES = [("bench_basin", 0.08, 1, 2), ("cadam_bump", 0.04, 1, 2), ("cadam_bump", 0.02, 1, 1)]
 
@@ -51,13 +53,13 @@ QUICK_SIZES = [("bench_basin", 0.08, 1, 2), ("cadam_bump", 0.04, 1, 2), ("cadam_
 SOLVERS = None
 # Settings of a solver measured as extra rows: "name+key=value" is ppe.solver = name with
 # ppe.key = value (a variant whose solver is not among the choices is left out).
-SOLVER_VARIANTS = ["bicgstab_amg+amg_reuse_steps=4"]
+SOLVER_VARIANTS = ["bicgstab_amg+amg_reuse_steps=1"]  # the default keeps a hierarchy 4 steps
 KNOWN_SOLVERS = ["bicgstab_ilut", "bicgstab_diagonal", "umfpack"]  # if the listing cannot be read
 TOLERANCES = [1e-8, 1e-6]
 SOLVER_SIZES = [("cadam_bump", 0.04), ("cadam_bump", 0.02), ("cadam_bump", 0.01)]
 # Sizes where only some solvers are measured (the direct and threshold-ILU solves would take
 # minutes per step at 10^6): (case, dx, solvers, tolerances).
-SOLVER_SIZES_SOME = [("bench_basin", 0.01, ["bicgstab_amg", "bicgstab_amg+amg_reuse_steps=4"],
+SOLVER_SIZES_SOME = [("bench_basin", 0.01, ["bicgstab_amg", "bicgstab_amg+amg_reuse_steps=1"],
                       [1e-8])]
 QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
 
@@ -105,6 +107,21 @@ def parse_solver_choices(list_parameters_output: str, default: bool = False):
                 return m.group(2)
             return [c.strip() for c in m.group(1).split("|") if c.strip()]
     raise ValueError("no ppe.solver choices in the --list-parameters output")
+
+
+def parse_integer_default(list_parameters_output: str, section: str, key: str) -> int:
+    """The default of an integer parameter in `bfsph-preprocess --list-parameters`:
+    '[section] ...' then '  key  (integer in [a, b], default n)'."""
+    current = None
+    for line in list_parameters_output.splitlines():
+        m = re.match(r"\[(\w+)\]", line)
+        if m:
+            current = m.group(1)
+            continue
+        m = re.match(rf"\s+{re.escape(key)}\s+\(integer in [^,]*, [^,]*, default (-?\d+)\)", line)
+        if current == section and m:
+            return int(m.group(1))
+    raise ValueError(f"no integer {section}.{key} in the --list-parameters output")
 
 
 def phase_seconds(names_text: str, seconds) -> dict:
@@ -412,20 +429,23 @@ def solver_sets(spec: str) -> list:
     return [f'ppe.solver="{name}"'] + [f"ppe.{e}" for e in extras]
 
 
-def solver_steps(spec: str, n: int) -> int:
-    """Measured steps for a solver spec: with amg_reuse_steps = K a multiple of K, so that the
-    window (steps 2 .. n+1 after a restart, which builds at step 1) holds its share of rebuilds."""
-    for extra in spec.split("+")[1:]:
+def solver_steps(spec: str, n: int, amg_reuse_default: int = 1) -> int:
+    """Measured steps for a solver spec: with amg_reuse_steps = K (given, or the default for
+    bicgstab_amg) a multiple of K, so that the window (steps 2 .. n+1 after a restart, which builds
+    at step 1) holds its share of rebuilds."""
+    name, *extras = spec.split("+")
+    k = amg_reuse_default if name == "bicgstab_amg" else 1
+    for extra in extras:
         key, _, value = extra.partition("=")
         if key == "amg_reuse_steps":
             k = int(value)
-            return k * math.ceil(n / k)
-    return n
+    return k * math.ceil(n / k)
 
 
-def solver_result(args, size: dict, solver: str, tol: float, nthreads: int) -> dict:
+def solver_result(args, size: dict, solver: str, tol: float, nthreads: int,
+                  amg_reuse: int) -> dict:
     case, dx = size["case"], size["dx"]
-    n = solver_steps(solver, size["measured_steps"])
+    n = solver_steps(solver, size["measured_steps"], amg_reuse)
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     tag = f"{solver}-tol{tol:g}"
     sets = solver_sets(solver) + [f"ppe.tolerance={tol:g}"]
@@ -597,7 +617,7 @@ def solver_targets(report: dict) -> list:
     by_size = {(s["case"], round(s["dx"], 12)): s for s in report["sizes"]}
     p = str(report["threads_all"])
     for solver in dict.fromkeys(r["solver"] for r in comparison):
-        if solver == report.get("default_solver", "bicgstab_ilu0"):
+        if solver == report.get("default_solver", "bicgstab_amg"):
             continue
         mine = sorted((r for r in comparison if r["solver"] == solver), key=lambda r: r["total"])
         if len(mine) >= 2 and mine[-1]["total"] > 5 * mine[0]["total"]:
@@ -821,11 +841,12 @@ def main(argv=None) -> int:
     args.out_dir = args.out_dir.resolve()
     sizes = args.sizes or (QUICK_SIZES if args.quick else SIZES)
     # The solver choices and the default, from one listing of the parameters.
-    default_solver, choices = "bicgstab_ilu0", KNOWN_SOLVERS
+    default_solver, choices, amg_reuse = "bicgstab_amg", KNOWN_SOLVERS, 1
     try:
         listing = run([args.bin / "bfsph-preprocess", "--list-parameters"]).stdout
         default_solver = parse_solver_choices(listing, default=True)
         choices = parse_solver_choices(listing)
+        amg_reuse = parse_integer_default(listing, "ppe", "amg_reuse_steps")
     except (RuntimeError, ValueError) as e:
         log(f"could not read the solver list ({e}); using {KNOWN_SOLVERS}, default {default_solver}")
     if args.solvers:
@@ -892,12 +913,12 @@ def main(argv=None) -> int:
                 old = [r for r in previous.get("solver_comparison", [])
                        if r.get("method") == METHOD and (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
                            r["steps"]) == (case, round(dx, 12), solver, tol, args.threads,
-                                           solver_steps(solver, s["measured_steps"]))]
+                                           solver_steps(solver, s["measured_steps"], amg_reuse))]
                 saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / f"solver-{solver}-tol{tol:g}.json"
                 if args.reuse and saved.exists():
                     row = json.loads(saved.read_text())
                     if (row["threads"], row["steps"]) != (
-                            args.threads, solver_steps(solver, s["measured_steps"])):
+                            args.threads, solver_steps(solver, s["measured_steps"], amg_reuse)):
                         row = None
                     elif "reused" not in row:
                         log(f"  solver {solver}, tolerance {tol:g}: reusing {rel(saved)}")
@@ -910,7 +931,7 @@ def main(argv=None) -> int:
                     for k, v in stamp.items():
                         row.setdefault(k, v)
                 if row is None:
-                    row = solver_result(args, s, solver, tol, args.threads)
+                    row = solver_result(args, s, solver, tol, args.threads, amg_reuse)
                     row.update(measured_utc=utc_now(), git_commit=report["git"]["commit"],
                                method=METHOD)
                     saved.write_text(json.dumps(row, indent=1) + "\n")

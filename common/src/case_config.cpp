@@ -137,7 +137,7 @@ const ParameterTable<PpeConfig>& ppe_table() {
           .real("alpha", &PpeConfig::alpha, 0.01, 0.0, 1.0,
                 "density-relaxation coefficient of the stabilized source term")
           .choice(
-              "solver", &PpeConfig::solver, "bicgstab_ilu0",
+              "solver", &PpeConfig::solver, "bicgstab_amg",
               {"bicgstab_ilu0", "bicgstab_amg", "bicgstab_ilut", "bicgstab_diagonal", "umfpack"},
               "sparse linear solver: BiCGSTAB preconditioned by ILU(0), a BoomerAMG V-cycle "
               "(hypre), ILUT or the diagonal; or UMFPACK's direct LU")
@@ -170,11 +170,11 @@ const ParameterTable<PpeConfig>& ppe_table() {
           .integer("ilut_fill_factor", &PpeConfig::ilut_fill_factor, 8, 1, 100,
                    "bicgstab_ilut: factor rows keep at most this many times "
                    "the matrix row's entries")
-          .integer("amg_reuse_steps", &PpeConfig::amg_reuse_steps, 1, 1, 100,
+          .integer("amg_reuse_steps", &PpeConfig::amg_reuse_steps, 4, 1, 100,
                    "bicgstab_amg: steps one multigrid hierarchy preconditions before it is "
                    "rebuilt (sooner when a solve needs twice the iterations of the first one "
-                   "with it, and after every checkpoint); above 1 a restart agrees with an "
-                   "uninterrupted run to the solver tolerance, not bit for bit");
+                   "with it); checkpoints hold the state before the last build, so a restart "
+                   "redoes up to this many steps minus one");
   return t;
 }
 

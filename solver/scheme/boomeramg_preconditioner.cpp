@@ -39,6 +39,11 @@ void start_multigrid_runtime() {
     int initialised = 0;
     MPI_Initialized(&initialised);
     if (!initialised) {
+      // One rank, no mpirun: without these Open MPI forks a helper daemon and keeps its state in
+      // shared-memory files, which fail under a file-size limit or a full /dev/shm before the run
+      // has started. A user's own settings win (overwrite = 0).
+      setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+      setenv("PMIX_MCA_gds", "hash", 0);
       int provided = 0;
       MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
       std::atexit([] {

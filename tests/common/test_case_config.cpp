@@ -44,7 +44,8 @@ TEST(CaseConfig, FillsDefaults) {
   EXPECT_EQ(c.particles.kernel, "wendland_c2");
   EXPECT_DOUBLE_EQ(c.support_radius(), 0.15);
   EXPECT_EQ(c.physics.wall, "free_slip");
-  EXPECT_EQ(c.ppe.solver, "bicgstab_ilu0");
+  EXPECT_EQ(c.ppe.solver, "bicgstab_amg");
+  EXPECT_EQ(c.ppe.amg_reuse_steps, 4);
   ASSERT_EQ(c.fluid.size(), 1u);
   EXPECT_DOUBLE_EQ(*c.fluid[0].level, 0.2);
   EXPECT_EQ(c.geometry.bottom, dir.path() / "bed.csv");

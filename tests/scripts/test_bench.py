@@ -79,6 +79,20 @@ class Parsing(unittest.TestCase):
         self.assertEqual(bench.solver_steps("bicgstab_ilu0", 3), 3)
         self.assertEqual(bench.solver_steps("bicgstab_amg+amg_reuse_steps=4", 2), 4)
         self.assertEqual(bench.solver_steps("bicgstab_amg+amg_reuse_steps=4", 5), 8)
+        self.assertEqual(bench.solver_steps("bicgstab_amg", 3, amg_reuse_default=4), 4)
+        self.assertEqual(bench.solver_steps("bicgstab_amg+amg_reuse_steps=1", 3, 4), 3)
+        self.assertEqual(bench.solver_steps("bicgstab_ilu0", 3, 4), 3)
+
+    def test_integer_default_from_the_parameter_listing(self):
+        listing = ("[time]  — time stepping\n"
+                   "  amg_reuse_steps  (integer in [1, 9], default 7)\n"
+                   "[ppe]  — pressure Poisson equation\n"
+                   "  max_iterations  (integer in [1, 100000], default 1000)\n"
+                   "      iteration limit\n"
+                   "  amg_reuse_steps  (integer in [1, 100], default 4)\n")
+        self.assertEqual(bench.parse_integer_default(listing, "ppe", "amg_reuse_steps"), 4)
+        with self.assertRaises(ValueError):
+            bench.parse_integer_default(listing, "ppe", "alpha")
 
     def test_solver_variant_sets(self):
         self.assertEqual(bench.solver_sets("umfpack"), ['ppe.solver="umfpack"'])

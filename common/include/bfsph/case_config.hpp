@@ -64,7 +64,7 @@ struct PpeConfig {
   bool limit_extrema = true;
   double ilut_drop_tolerance = 1e-4;
   int ilut_fill_factor = 8;
-  int amg_reuse_steps = 1;
+  int amg_reuse_steps = 4;
 };
 
 struct FreeSurfaceConfig {

@@ -92,36 +92,40 @@ def parse_particle_counts(preprocess_output: str) -> dict:
     return {"fluid": fluid, "wall": wall, "dummy": dummy, "total": fluid + wall + dummy}
 
 
-def parse_solver_choices(list_parameters_output: str, default: bool = False):
-    """The ppe.solver choices in `bfsph-preprocess --list-parameters`:
-    '[ppe] ...' then '  solver  (one of a | b | c, default "a")'; with default=True the default."""
-    section = None
-    for line in list_parameters_output.splitlines():
-        m = re.match(r"\[(\w+)\]", line)
-        if m:
-            section = m.group(1)
-            continue
-        m = re.match(r'\s+solver\s+\(one of ([^,]*), default "([^"]*)"', line)
-        if section == "ppe" and m:
-            if default:
-                return m.group(2)
-            return [c.strip() for c in m.group(1).split("|") if c.strip()]
-    raise ValueError("no ppe.solver choices in the --list-parameters output")
-
-
-def parse_integer_default(list_parameters_output: str, section: str, key: str) -> int:
-    """The default of an integer parameter in `bfsph-preprocess --list-parameters`:
-    '[section] ...' then '  key  (integer in [a, b], default n)'."""
+def parameter_match(list_parameters_output: str, section: str, pattern: str):
+    """The regex match of `pattern` on the first line of [section] in `bfsph-preprocess
+    --list-parameters` it matches ('[section] ...' heads each section), or None."""
     current = None
     for line in list_parameters_output.splitlines():
         m = re.match(r"\[(\w+)\]", line)
         if m:
             current = m.group(1)
             continue
-        m = re.match(rf"\s+{re.escape(key)}\s+\(integer in [^,]*, [^,]*, default (-?\d+)\)", line)
+        m = re.match(pattern, line)
         if current == section and m:
-            return int(m.group(1))
-    raise ValueError(f"no integer {section}.{key} in the --list-parameters output")
+            return m
+    return None
+
+
+def parse_solver_choices(list_parameters_output: str, default: bool = False):
+    """The ppe.solver choices: '  solver  (one of a | b | c, default "a")'; with default=True
+    the default."""
+    m = parameter_match(list_parameters_output, "ppe",
+                        r'\s+solver\s+\(one of ([^,]*), default "([^"]*)"')
+    if m is None:
+        raise ValueError("no ppe.solver choices in the --list-parameters output")
+    if default:
+        return m.group(2)
+    return [c.strip() for c in m.group(1).split("|") if c.strip()]
+
+
+def parse_integer_default(list_parameters_output: str, section: str, key: str) -> int:
+    """The default of an integer parameter: '  key  (integer in [a, b], default n)'."""
+    m = parameter_match(list_parameters_output, section,
+                        rf"\s+{re.escape(key)}\s+\(integer in [^,]*, [^,]*, default (-?\d+)\)")
+    if m is None:
+        raise ValueError(f"no integer {section}.{key} in the --list-parameters output")
+    return int(m.group(1))
 
 
 def phase_seconds(names_text: str, seconds) -> dict:

@@ -1,6 +1,5 @@
 #include "scheme/bed_contact.hpp"
 
-#include <cmath>
 
 namespace bfsph::solver {
 
@@ -11,13 +10,8 @@ std::size_t bed_contact(std::span<const std::int32_t> kind, std::span<const std:
 #pragma omp parallel for schedule(static) reduction(+ : touched)
   for (std::size_t i = 0; i < kind.size(); ++i) {
     if (kind[i] != 0 || !surface[i] || zeta[i] >= contact) continue;
-    const double norm = std::sqrt(1 + dh[i] * dh[i]);
-    const double nx = -dh[i] / norm, ny = 1 / norm;
-    const double un = u[i] * nx + v[i] * ny;
-    if (un >= 0) continue;
-    // Projecting out u_n n leaves dζ/dt = v − h′u = 0 exactly.
-    u[i] -= un * nx;
-    v[i] -= un * ny;
+    if (v[i] - dh[i] * u[i] >= 0) continue;  // u·n ≥ 0: not moving into the bed
+    remove_bed_normal_velocity(dh[i], u[i], v[i]);
     ++touched;
   }
   return touched;

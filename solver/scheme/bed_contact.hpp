@@ -8,6 +8,15 @@
 
 namespace bfsph::solver {
 
+// (u, v) less its component along the bed normal n: what is left slides along the bed
+// (dζ/dt = v − h′u = 0) and never has more kinetic energy than before, unlike setting v = h′u,
+// which gives a particle running horizontally into an upslope a vertical speed for nothing.
+inline void remove_bed_normal_velocity(double dh, double& u, double& v) {
+  const double s = (v - dh * u) / (1 + dh * dh);
+  u += dh * s;
+  v -= s;
+}
+
 // A surface particle carries a Dirichlet pressure, so no PPE row holds it off the bed: in a thin
 // layer it kept whatever velocity it had into the bed and came to rest on the motion clamp, where
 // piles of such particles started the CADAM bore's blow-ups. Here the bed-normal velocity of a

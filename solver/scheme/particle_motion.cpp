@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "scheme/bed_contact.hpp"
+
 namespace bfsph::solver {
 
 MotionResult move_particles(std::span<const std::int32_t> kind, std::span<const double> dh,
@@ -28,13 +30,13 @@ MotionResult move_particles(std::span<const std::int32_t> kind, std::span<const 
     }
     if (z < margin) {
       z = margin;
-      if (v[i] - dh[i] * u[i] < 0) v[i] = dh[i] * u[i];  // keep only the bed-tangent velocity
+      if (v[i] - dh[i] * u[i] < 0) remove_bed_normal_velocity(dh[i], u[i], v[i]);
       ++corrections;
     }
     // A lid clamps like the bed: put back inside, keeping only the velocity along it.
     if (c.lid && z > c.height - margin) {
       z = c.height - margin;
-      if (v[i] - dh[i] * u[i] > 0) v[i] = dh[i] * u[i];
+      if (v[i] - dh[i] * u[i] > 0) remove_bed_normal_velocity(dh[i], u[i], v[i]);
       ++corrections;
     }
     if (x < c.x_min + margin) {

@@ -3,6 +3,7 @@ bfsph_add_test(test_solver_scheme
   test_time_step_size.cpp
   test_bed_friction.cpp
   test_bed_contact.cpp
+  test_particle_motion.cpp
   test_pair_collision.cpp
   test_number_density.cpp
   test_wall_boundary.cpp

@@ -95,6 +95,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
                                                : Relaxation::compression;
   adjoint_divergence_ = c.ppe.divergence == "adjoint";
   morris_laplacian_ = c.ppe.laplacian == "morris";
+  momentum_surface_pressure_ = c.free_surface.pressure == "momentum";
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
 
   if (options_.restart) {
@@ -108,13 +109,13 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     state_.particles = case_data_.particles;
     state_.free_surface.assign(state_.particles.size(), 0);
     state_.dt = c.time.dt_initial;
+    state_.accel_x.assign(state_.particles.size(), 0.0);
+    state_.accel_y.assign(state_.particles.size(), 0.0);
   }
   const auto n = state_.particles.size();
-  for (auto* v :
-       {&volume_,     &colour_volume_, &u_star_,           &v_star_,   &lap_u_,      &lap_v_,
-        &divergence_, &density_,       &surface_pressure_, &dpdx_,     &dpdy_,       &u_old_,
-        &v_old_,      &accel_x_,       &accel_y_,          &shift_xi_, &shift_zeta_, &scratch_a_,
-        &scratch_b_,  &scratch_c_,     &scratch_d_})
+  for (auto* v : {&volume_, &colour_volume_, &u_star_, &v_star_, &lap_u_, &lap_v_, &divergence_,
+                  &density_, &surface_pressure_, &dpdx_, &dpdy_, &u_old_, &v_old_, &shift_xi_,
+                  &shift_zeta_, &scratch_a_, &scratch_b_, &scratch_c_, &scratch_d_})
     v->assign(n, 0.0);
   const auto& pa = state_.particles;
   volume_ = pa.volume;
@@ -325,7 +326,15 @@ void Solver::detect_surface() {
   const double rho = constants_.rho, g = constants_.g;
   // Dirichlet values of q = p + ρ g y: p = ρ g d below a surface facing up, less as it tilts.
   for (std::size_t i = 0; i < pa.size(); ++i) {
-    const double facing = std::max(0.0, surface_.normal_y[i] >= 0.5 ? 1.0 : surface_.normal_y[i]);
+    double facing = std::max(0.0, surface_.normal_y[i] >= 0.5 ? 1.0 : surface_.normal_y[i]);
+    // In an accelerating layer the pressure below the surface is not hydrostatic: ∇p = −ρ(a + g ŷ)
+    // gives p(d) = ρ d (g n_y + a·n). Taking ρ g d there pushes on a collapsing column (energy
+    // the projection then shows as pressure work, first order in dx). |a·n| ≤ g: splash noise.
+    if (momentum_surface_pressure_)
+      facing = std::max(0.0, facing + std::clamp((state_.accel_x[i] * surface_.normal_x[i] +
+                                                  state_.accel_y[i] * surface_.normal_y[i]) /
+                                                     g,
+                                                 -1.0, 1.0));
     surface_pressure_[i] =
         surface_.flag[i] ? rho * g * (facing * surface_.depth[i] + bed_.y[i]) : 0;
   }
@@ -565,13 +574,13 @@ void Solver::shift_and_move(double dt) {
 void Solver::choose_next_time_step(double dt) {
   auto& pa = state_.particles;
   for (std::size_t i = 0; i < pa.size(); ++i) {
-    accel_x_[i] = (pa.u[i] - u_old_[i]) / dt;
-    accel_y_[i] = (pa.v[i] - v_old_[i]) / dt;
+    state_.accel_x[i] = (pa.u[i] - u_old_[i]) / dt;
+    state_.accel_y[i] = (pa.v[i] - v_old_[i]) / dt;
   }
   const TimeStepLimits limits{config_.time.cfl, config_.time.viscous_number,
                               config_.time.acceleration_number, config_.time.dt_max};
-  const auto next = time_step_size(pa.kind, pa.u, pa.v, bed_.dh, accel_x_, accel_y_, constants_.dx,
-                                   constants_.nu, limits);
+  const auto next = time_step_size(pa.kind, pa.u, pa.v, bed_.dh, state_.accel_x, state_.accel_y,
+                                   constants_.dx, constants_.nu, limits);
   state_.max_speed = next.max_speed;
   state_.dt = next.dt;
 }

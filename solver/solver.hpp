@@ -97,6 +97,7 @@ class Solver {
   Relaxation relaxation_ = Relaxation::compression;  // ppe.relaxation, parsed once
   bool adjoint_divergence_ = false;                  // ppe.divergence = "adjoint"
   bool morris_laplacian_ = false;                    // ppe.laplacian = "morris"
+  bool momentum_surface_pressure_ = false;           // free_surface.pressure = "momentum"
   ClosedDomainPpe closed_ppe_;
   SparseMatrix ppe_matrix_;
   Eigen::VectorXd ppe_rhs_, ppe_solution_;
@@ -121,8 +122,8 @@ class Solver {
   // Work arrays, sized once.
   std::vector<std::uint8_t> wet_rows_left_, wet_rows_right_;
   std::vector<double> volume_, colour_volume_, u_star_, v_star_, lap_u_, lap_v_, divergence_,
-      density_, surface_pressure_, dpdx_, dpdy_, u_old_, v_old_, accel_x_, accel_y_, shift_xi_,
-      shift_zeta_, scratch_a_, scratch_b_, scratch_c_, scratch_d_;
+      density_, surface_pressure_, dpdx_, dpdy_, u_old_, v_old_, shift_xi_, shift_zeta_, scratch_a_,
+      scratch_b_, scratch_c_, scratch_d_;
   PpeSolveStats last_ppe_;
   std::size_t wall_corrections_ = 0;
   std::size_t bed_contacts_ = 0;

@@ -20,6 +20,9 @@ struct SolverState {
   double max_speed = 0;           // of the last step, for the shifting coefficient
   double next_output_time = 0;    // simulated time of the next snapshot
   std::int64_t output_index = 0;  // number of the next snapshot file
+  // Velocity change of the last step over its Δt, physical plane (free_surface.pressure =
+  // "momentum" reads it); zero at the start and in checkpoints written before it was kept.
+  std::vector<double> accel_x, accel_y;
 };
 
 }  // namespace bfsph::solver

@@ -200,7 +200,13 @@ const ParameterTable<FreeSurfaceConfig>& free_surface_table() {
           .real("open_sector", &FreeSurfaceConfig::open_sector, 90.0, 0.0, 360.0,
                 "degrees: a candidate whose support has an empty sector this wide is on the "
                 "surface even if the scan region along its normal is occupied (45 on a lattice "
-                "inside, 180 at a flat surface); 0 switches it off");
+                "inside, 180 at a flat surface); 0 switches it off")
+          .choice("pressure", &FreeSurfaceConfig::pressure, "hydrostatic",
+                  {"hydrostatic", "momentum"},
+                  "Dirichlet pressure at a surface particle, half its cell (d) below the "
+                  "surface: hydrostatic rho g d (less as the surface tilts), or momentum: rho d "
+                  "(g n_y + a.n), the normal pressure gradient of the particle's momentum "
+                  "balance with its last step's acceleration a (zero in free fall)");
   return t;
 }
 

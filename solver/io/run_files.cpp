@@ -379,6 +379,8 @@ void write_checkpoint(const fs::path& out_dir, const SolverState& state, const S
     file.set_attribute("/", "written", utc_timestamp());
     write_particles(file, "/particles", pa);
     file.write("/free_surface", state.free_surface);
+    file.write("/accel_x", state.accel_x);
+    file.write("/accel_y", state.accel_y);
     file.write("/log/step", log.step);
     file.write("/log/time", log.time);
     file.write("/log/dt", log.dt);
@@ -406,6 +408,13 @@ SolverState read_checkpoint(const fs::path& path) {
     throw InputError(path.string() + ": /free_surface has " +
                      std::to_string(s.free_surface.size()) + " entries for " + std::to_string(n) +
                      " particles");
+  for (auto* a : {&s.accel_x, &s.accel_y}) {
+    const char* name = a == &s.accel_x ? "/accel_x" : "/accel_y";
+    *a = file.exists(name) ? file.read_doubles(name) : std::vector<double>(n, 0.0);
+    if (a->size() != n)
+      throw InputError(path.string() + ": " + name + " has " + std::to_string(a->size()) +
+                       " entries for " + std::to_string(n) + " particles");
+  }
   for (auto k : pa.kind)
     if (k < 0 || k > 2)
       throw InputError(path.string() + ": /particles/kind holds " + std::to_string(k) +

@@ -73,6 +73,7 @@ struct FreeSurfaceConfig {
   double certain_threshold = 1.45;
   double gradient_threshold = 0.3;
   double open_sector = 90;  // degrees
+  std::string pressure;     // hydrostatic | momentum
 };
 
 struct ShiftingConfig {

@@ -177,6 +177,19 @@ TEST(SolveCommand, StillWaterOverTheBumpStaysAtRest) {
   expect_still_water_at_rest(out, 0.3, 11);
 }
 
+// a = 0 at rest: the momentum surface pressure is the hydrostatic one there.
+TEST(SolveCommand, StillWaterOverTheBumpStaysAtRestWithTheMomentumSurfacePressure) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto pre = preprocess(
+      library_case("still_water_bump"), out,
+      {"time.end=1.0", "time.output_interval=0.1", "free_surface.pressure=\"momentum\""});
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  const auto r = solve(out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  expect_still_water_at_rest(out, 0.3, 11);
+}
+
 TEST(SolveCommand, StillWaterOverAFlatBedStaysAtRest) {
   testing::TempDir dir;
   dir.write("case/bed.csv", "0.0, 0.0\n1.0, 0.0\n");
@@ -198,6 +211,34 @@ TEST(SolveCommand, StillWaterOverAFlatBedStaysAtRest) {
 }
 
 // ---- 2. a dam break moves its front ------------------------------------------------------------
+
+// The largest (E − E(0))/E(0) in percent that solve.log's last conservation line reports.
+double logged_energy_max_percent(const fs::path& out) {
+  const auto text = solve_log(out);
+  const auto at = text.rfind("(max ");
+  EXPECT_NE(at, std::string::npos) << text;
+  return at == std::string::npos ? 0.0 : std::stod(text.substr(at + 5));
+}
+
+// The collapse of the column (to 0.15 s, before the impact on the far wall): a hydrostatic
+// Dirichlet value under the falling top surface pushes on it, and the run gains energy.
+TEST(SolveCommand, MomentumSurfacePressureTakesMostOfTheCollapseEnergyGainAway) {
+  testing::TempDir dir;
+  double gain[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const auto out = dir.path() / (k ? "momentum" : "hydrostatic");
+    const auto pre = preprocess(
+        library_case("dam_break_flat"), out,
+        {"particles.dx=0.0073", "time.end=0.15", "time.output_interval=0.05",
+         k ? "free_surface.pressure=\"momentum\"" : "free_surface.pressure=\"hydrostatic\""});
+    ASSERT_EQ(pre.status, 0) << pre.output;
+    const auto r = solve(out);
+    ASSERT_EQ(r.status, 0) << r.output;
+    gain[k] = logged_energy_max_percent(out);
+  }
+  EXPECT_GT(gain[0], 0.5) << "the hydrostatic value no longer gains: the test has lost its point";
+  EXPECT_LT(gain[1], 0.5 * gain[0]);
+}
 
 const std::vector<std::string> small_dam_break{"particles.dx=0.0073", "time.end=0.06",
                                                "time.output_interval=0.01"};
@@ -269,8 +310,9 @@ void reverse_fluid_order(const fs::path& out) {
 // holds another order than case.h5, and the restart must match its particles to the seeding's;
 // and with pair collisions made frequent (a collision distance near dx: hundreds in 15 steps);
 // and with a multigrid hierarchy kept for 4 steps, stopped between two builds: the checkpoint then
-// holds the state before the last build, and the restart redoes the steps since.
-enum class RestartVariant { plain, shifting, reordering, collisions, multigrid };
+// holds the state before the last build, and the restart redoes the steps since; and with the
+// momentum surface pressure, which reads the last step's acceleration from the checkpoint.
+enum class RestartVariant { plain, shifting, reordering, collisions, multigrid, momentum };
 class Restart : public ::testing::TestWithParam<RestartVariant> {};
 
 TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
@@ -282,6 +324,7 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
       std::string("shifting.enabled=") + (variant == RestartVariant::plain ? "false" : "true")};
   if (variant == RestartVariant::reordering) sets.push_back("particles.reorder_interval=3");
   if (variant == RestartVariant::collisions) sets.push_back("collision.distance=0.95");
+  if (variant == RestartVariant::momentum) sets.push_back("free_surface.pressure=\"momentum\"");
   if (variant == RestartVariant::multigrid) {
     sets.push_back("ppe.solver=\"bicgstab_amg\"");
     sets.push_back("ppe.amg_reuse_steps=4");
@@ -337,7 +380,7 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
 INSTANTIATE_TEST_SUITE_P(SolveCommand, Restart,
                          ::testing::Values(RestartVariant::plain, RestartVariant::shifting,
                                            RestartVariant::reordering, RestartVariant::collisions,
-                                           RestartVariant::multigrid),
+                                           RestartVariant::multigrid, RestartVariant::momentum),
                          [](const auto& info) {
                            switch (info.param) {
                              case RestartVariant::plain:
@@ -348,6 +391,8 @@ INSTANTIATE_TEST_SUITE_P(SolveCommand, Restart,
                                return "WithReordering";
                              case RestartVariant::multigrid:
                                return "WithAKeptMultigridHierarchy";
+                             case RestartVariant::momentum:
+                               return "WithTheMomentumSurfacePressure";
                              default:
                                return "WithCollisions";
                            }

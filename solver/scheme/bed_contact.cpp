@@ -1,6 +1,5 @@
 #include "scheme/bed_contact.hpp"
 
-
 namespace bfsph::solver {
 
 std::size_t bed_contact(std::span<const std::int32_t> kind, std::span<const std::int32_t> surface,

@@ -410,7 +410,8 @@ SolverState read_checkpoint(const fs::path& path) {
                      " particles");
   for (auto* a : {&s.accel_x, &s.accel_y}) {
     const char* name = a == &s.accel_x ? "/accel_x" : "/accel_y";
-    *a = file.exists(name) ? file.read_doubles(name) : std::vector<double>(n, 0.0);
+    if (file.exists(name)) *a = file.read_doubles(name);
+    if (a->empty()) a->assign(n, 0.0);  // not kept (older files) or not stepped yet
     if (a->size() != n)
       throw InputError(path.string() + ": " + name + " has " + std::to_string(a->size()) +
                        " entries for " + std::to_string(n) + " particles");

@@ -34,6 +34,8 @@ SolverState sample_state() {
     pa.v.back() = std::cos(i) / 11.0;
     pa.p.back() = 9810.0 * (0.3 - 0.01 * i) + 1.0 / 7.0;
     s.free_surface.push_back(i % 3 == 0);
+    s.accel_x.push_back(std::cos(3.0 * i) * 9.81);
+    s.accel_y.push_back(-std::sin(2.0 * i) / 3.0);
   }
   s.time = 1.0 / 3.0;
   s.step = 12345;
@@ -179,6 +181,8 @@ TEST(Checkpoint, RoundTripsExactly) {
   EXPECT_EQ(back.particles.v, state.particles.v);
   EXPECT_EQ(back.particles.p, state.particles.p);
   EXPECT_EQ(back.free_surface, state.free_surface);
+  EXPECT_EQ(back.accel_x, state.accel_x);
+  EXPECT_EQ(back.accel_y, state.accel_y);
   EXPECT_EQ(back.time, state.time);
   EXPECT_EQ(back.step, state.step);
   EXPECT_EQ(back.dt, state.dt);
@@ -203,6 +207,9 @@ TEST(Checkpoint, LargeStateRoundTripsExactlyThroughCompression) {
   EXPECT_EQ(back.particles.zeta, state.particles.zeta);
   EXPECT_EQ(back.particles.p, state.particles.p);
   EXPECT_EQ(back.free_surface, state.free_surface);
+  // A state without the last step's accelerations (none kept yet) reads back as at rest.
+  EXPECT_EQ(back.accel_x, std::vector<double>(10000, 0.0));
+  EXPECT_EQ(back.accel_y, std::vector<double>(10000, 0.0));
 }
 
 TEST(Checkpoint, CarriesTheStepLogForARestart) {

@@ -106,6 +106,14 @@ def read_run(folder):
     for key in ("fluid_particles", "steps", "wall_seconds", "particle_steps_per_second",
                 "ppe_solve_share", "last_time_s"):
         run[key] = s.get(key)
+    # run.h5 times only the last process of a restarted run, while the steps count from step 0:
+    # its wall time and rate would read as that of the whole run.
+    log_path = os.path.join(folder, "solve.log")
+    if os.path.exists(log_path) and "restart at t =" in open(log_path, errors="replace").read():
+        for key in ("wall_seconds", "particle_steps_per_second", "threads"):
+            run[key] = None
+        run["notes"].append("restarted from a checkpoint: wall time and rate of the whole run "
+                            "not recorded (solve.log has each part's)")
     run["ok"] = run["status"] == "completed"
     if run["t_end"] and run["last_time_s"] is not None \
             and run["last_time_s"] < run["t_end"] * (1 - 1e-9):

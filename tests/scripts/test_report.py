@@ -36,6 +36,13 @@ class ReportTest(unittest.TestCase):
             with open(os.path.join(runs, name, "summary.json"), "w") as f:
                 json.dump(s, f)
         os.makedirs(os.path.join(runs, "flume-0.005-t1"))  # preprocessed at most: no summary
+        # A run continued from its checkpoint: run.h5 timed only the last part.
+        os.makedirs(os.path.join(runs, "basin-0.1-t1"))
+        with open(os.path.join(runs, "basin-0.1-t1", "summary.json"), "w") as f:
+            json.dump(summary("basin", 500, 80, 1.0, 0.02), f)
+        with open(os.path.join(runs, "basin-0.1-t1", "solve.log"), "w") as f:
+            f.write("2026-01-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles\n"
+                    "2026-01-01T00:01:00Z restart at t = 0.500000 s, step 40, 600 particles\n")
         for case in ("flume", "unrun_case"):
             os.makedirs(os.path.join(geo, case))
             open(os.path.join(geo, case, "case.toml"), "w").close()
@@ -77,8 +84,16 @@ class ReportTest(unittest.TestCase):
         self.assertIn("cavity u_rmse_vs_ghia = 0.05", failed[10])
         self.assertIn("cavity Re = 100", failed[10])
         self.assertIn("`unrun_case`: no folder", self.md)
-        self.assertIn("**Run folders:** 4 (2 completed to their end time, 2 missing, failed or "
+        self.assertIn("**Run folders:** 5 (3 completed to their end time, 2 missing, failed or "
                       "incomplete)", self.md)
+
+    def test_a_restarted_run_shows_no_wall_time(self):
+        _, _, _, particles, steps, wall, threads, rate, _, status, metric, _ = \
+            self.row("basin-0.1-t1")
+        self.assertEqual((particles, steps, wall, rate, status), ("500", "80", "—", "—",
+                                                                  "completed"))
+        self.assertIn("restarted from a checkpoint", metric)
+        self.assertFalse(os.path.exists(os.path.join(self.out, "plots", "basin.dat")))
 
     def test_machine_and_commit(self):
         self.assertRegex(self.md, r"\*\*Machine:\*\* .+, \d+ (cores|CPUs)")

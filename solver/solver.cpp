@@ -636,7 +636,7 @@ std::int64_t Solver::write_checkpoint_now(bool at_end) {
   auto t = timers_.scope("output");
   // The run goes on with what its solver keeps, whatever was written: a checkpoint changes
   // nothing in the run, so its wall-clock timing cannot change the results.
-  const bool current = at_end || !ppe_solver_.keeps_between_steps() || ppe_solver_.builds_next();
+  const bool current = at_end || ppe_solver_.builds_next();
   if (current)
     write_checkpoint(options_.out_dir, state_, step_log_);
   else

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #include "bfsph/atomic_file.hpp"
 #include "bfsph/error.hpp"
@@ -404,17 +405,17 @@ SolverState read_checkpoint(const fs::path& path) {
   auto& pa = s.particles;
   s.free_surface = file.read_int32("/free_surface");
   const auto n = pa.xi.size();
-  if (!s.free_surface.empty() && s.free_surface.size() != n)
-    throw InputError(path.string() + ": /free_surface has " +
-                     std::to_string(s.free_surface.size()) + " entries for " + std::to_string(n) +
-                     " particles");
-  for (auto* a : {&s.accel_x, &s.accel_y}) {
-    const char* name = a == &s.accel_x ? "/accel_x" : "/accel_y";
-    if (file.exists(name)) *a = file.read_doubles(name);
-    if (a->empty()) a->assign(n, 0.0);  // not kept (older files) or not stepped yet
-    if (a->size() != n)
-      throw InputError(path.string() + ": " + name + " has " + std::to_string(a->size()) +
+  // Per-particle arrays may be empty (not kept yet), never of another length.
+  const auto require_length = [&](const char* name, std::size_t size) {
+    if (size != 0 && size != n)
+      throw InputError(path.string() + ": " + name + " has " + std::to_string(size) +
                        " entries for " + std::to_string(n) + " particles");
+  };
+  require_length("/free_surface", s.free_surface.size());
+  for (auto [a, name] : {std::pair{&s.accel_x, "/accel_x"}, std::pair{&s.accel_y, "/accel_y"}}) {
+    if (file.exists(name)) *a = file.read_doubles(name);
+    require_length(name, a->size());
+    if (a->empty()) a->assign(n, 0.0);  // not kept (older files) or not stepped yet
   }
   for (auto k : pa.kind)
     if (k < 0 || k > 2)

@@ -25,6 +25,9 @@ RunInfo read_run_info(const std::filesystem::path& run_file) {
     info.status = file.attribute_text("/", "status");
     info.steps = file.attribute_int("/", "steps");
     info.wall_seconds = file.attribute_double("/", "wall_seconds");
+    // Older run files lack it: they are right for a run that never restarted.
+    if (file.has_attribute("/", "process_steps"))
+      info.process_steps = file.attribute_int("/", "process_steps");
     if (file.exists("/timing/peak_rss_bytes"))
       info.peak_rss_bytes = file.read_int64("/timing/peak_rss_bytes").at(0);
     const auto seconds = file.read_doubles("/timing/seconds");
@@ -163,10 +166,16 @@ std::string summary_json(const SummaryData& d) {
     j.value("steps", *d.run.steps);
   else
     j.null("steps");
+  // A restarted run's wall time is its last process's: the rate divides that process's steps.
+  const auto timed_steps = d.run.process_steps ? d.run.process_steps : d.run.steps;
+  if (timed_steps)
+    j.value("process_steps", *timed_steps);
+  else
+    j.null("process_steps");
   j.value("wall_seconds", d.run.wall_seconds);
   std::optional<double> rate;
-  if (d.run.steps && d.run.wall_seconds && *d.run.wall_seconds > 0)
-    rate = static_cast<double>(d.fluid_final) * static_cast<double>(*d.run.steps) /
+  if (timed_steps && d.run.wall_seconds && *d.run.wall_seconds > 0)
+    rate = static_cast<double>(d.fluid_final) * static_cast<double>(*timed_steps) /
            *d.run.wall_seconds;
   j.value("particle_steps_per_second", rate);
   j.value("ppe_solve_share", d.run.ppe_solve_share);

@@ -17,8 +17,9 @@ namespace bfsph::post {
 // From OUT/run.h5. A run still going (or killed) has no end-of-run data yet: those stay empty.
 struct RunInfo {
   std::string status;  // "completed" | "interrupted" | "failed: ..." | "running or killed" | ...
-  std::optional<std::int64_t> steps;
-  std::optional<double> wall_seconds;
+  std::optional<std::int64_t> steps;           // the run's last step, counted from step 0
+  std::optional<std::int64_t> process_steps;   // steps of the last solve process (older: absent)
+  std::optional<double> wall_seconds;          // of the last solve process
   std::optional<std::int64_t> peak_rss_bytes;  // absent in run files of older versions
   std::optional<double> ppe_solve_share;       // /timing ppe_solve over the sum of all phases
 };

@@ -240,7 +240,13 @@ def read_run(run_dir: Path, last_steps: int | None = None) -> dict:
         res = np.asarray(f["log/ppe_residual"][()], dtype=float)
         if last_steps is not None and dt.size > last_steps:
             dt, it, res = dt[-last_steps:], it[-last_steps:], res[-last_steps:]
+        peak = {}
+        if "timing/peak_raise_bytes" in f:  # which phase raised the process's peak memory
+            raises = [int(v) for v in f["timing/peak_raise_bytes"][()]]
+            peak = {"peak_rss_start_bytes": int(f["timing/peak_rss_start_bytes"][0]),
+                    "peak_raise_bytes": dict(zip(names.splitlines(), raises))}
         return {
+            **peak,
             "status": status,
             "wall_seconds": float(f.attrs["wall_seconds"]),
             "steps_logged": int(dt.size),
@@ -315,6 +321,7 @@ def difference(a: dict, b: dict) -> dict:
             "dt_mean": sum(dt) / len(dt), "ppe_iterations_mean": sum(it) / len(it),
             "ppe_iterations_max": int(max(it)), "ppe_residual_max": max(res),
             "max_rss_bytes": max(a.get("max_rss_bytes", 0), b.get("max_rss_bytes", 0)),
+            **{k: b[k] for k in ("peak_rss_start_bytes", "peak_raise_bytes") if k in b},
             "process_seconds": [a["process_seconds"], b["process_seconds"]],
             "wall_seconds": [a["wall_seconds"], b["wall_seconds"]]}
 
@@ -665,6 +672,34 @@ def table_symbol(row: dict) -> str:
     return sym[:137] + "..." if len(sym) > 140 else sym
 
 
+def memory_table(report: dict) -> list:
+    """Peak memory by the phase that raised it, bytes per particle (all particles), 1 thread."""
+    rows = [(s, s["runs"]["1"]) for s in report["sizes"]
+            if "peak_raise_bytes" in s["runs"].get("1", {})]
+    if not rows:
+        return []
+    L = ["## Peak memory by phase (bytes per particle, 1 thread)\n",
+         "The 1+N-step restart's peak resident set, split by what raised it (`run.h5` "
+         "/timing/peak_rss_start_bytes and /timing/peak_raise_bytes: the solver reads the peak "
+         "(getrusage) at the start and end of every timed phase). *Before the first step* holds "
+         "the program, the libraries, the case and checkpoint data and the particle arrays; a "
+         "phase's share is the memory its first use allocated (neighbour lists, operator "
+         "weights, the PPE matrix, the solver's hierarchy) and kept or freed.\n"]
+    hdr = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
+    L.append("| case | dx | all particles | before the first step | " + " | ".join(hdr) +
+             " | peak | peak [MiB] |")
+    L.append("|---|---|---|---|" + "---|" * len(hdr) + "---|---|")
+    for s, m in rows:
+        n = s["particles"]["total"]
+        raises = m["peak_raise_bytes"]
+        peak = m["peak_rss_start_bytes"] + sum(raises.values())
+        L.append(f"| {s['case']} | {fmt_dx(s['dx'])} | {n} | {m['peak_rss_start_bytes'] / n:.0f} | "
+                 + " | ".join(f"{raises.get(k, 0) / n:.0f}" for k in hdr)
+                 + f" | {peak / n:.0f} | {peak / 2**20:.0f} |")
+    L.append("")
+    return L
+
+
 def markdown(report: dict) -> str:
     mi, gi, p = report["machine"], report["git"], str(report["threads_all"])
     L = []
@@ -720,6 +755,7 @@ def markdown(report: dict) -> str:
              "early in a dam break Δt is set by the acceleration limit, larger than once the front "
              "runs (see the projection in the targets).\n")
 
+    L += memory_table(report)
     L.append("## Time per phase (seconds per step, share of the step)\n")
     hdr = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
     L.append("| case | dx | fluid | threads | " + " | ".join(hdr) + " | output (amortised) |")

@@ -56,6 +56,27 @@ def read_toml(path):
         return None
 
 
+PART_START_RE = re.compile(r"\b(?:re)?start at t = .*?(?:, (?P<threads>\d+) threads)?$")
+PART_END_RE = re.compile(r"after (?P<steps>\d+) steps in this run \((?P<wall>[0-9.]+) s wall")
+
+
+def solve_log_parts(path):
+    """The solve processes solve.log records, in order: [{threads, steps, wall}], steps and wall
+    None for a part without its end line (killed, or still running)."""
+    parts = []
+    try:
+        lines = open(path, errors="replace").read().splitlines()
+    except OSError:
+        return parts
+    for line in lines:
+        if m := PART_START_RE.search(line):
+            parts.append({"threads": int(m["threads"]) if m["threads"] else None,
+                          "steps": None, "wall": None})
+        elif (m := PART_END_RE.search(line)) and parts and parts[-1]["wall"] is None:
+            parts[-1].update(steps=int(m["steps"]), wall=float(m["wall"]))
+    return parts
+
+
 def run_h5_attrs(path):
     """Root attributes of run.h5 (status, dx, end_time, threads, ...) or {} if absent/unreadable."""
     if not os.path.exists(path):
@@ -106,14 +127,24 @@ def read_run(folder):
     for key in ("fluid_particles", "steps", "wall_seconds", "particle_steps_per_second",
                 "ppe_solve_share", "last_time_s"):
         run[key] = s.get(key)
-    # run.h5 times only the last process of a restarted run, while the steps count from step 0:
-    # its wall time and rate would read as that of the whole run.
-    log_path = os.path.join(folder, "solve.log")
-    if os.path.exists(log_path) and "restart at t =" in open(log_path, errors="replace").read():
-        for key in ("wall_seconds", "particle_steps_per_second", "threads"):
-            run[key] = None
-        run["notes"].append("restarted from a checkpoint: wall time and rate of the whole run "
-                            "not recorded (solve.log has each part's)")
+    # run.h5 times only the last process of a restarted run: the whole run's time is the sum of
+    # the parts solve.log records.
+    parts = solve_log_parts(os.path.join(folder, "solve.log"))
+    if len(parts) > 1:
+        ended = [p for p in parts if p["wall"] is not None]
+        threads = sorted({p["threads"] for p in parts if p["threads"] is not None})
+        run["threads"] = "/".join(map(str, threads)) if threads else None
+        if len(ended) == len(parts) and run["fluid_particles"]:
+            run["wall_seconds"] = sum(p["wall"] for p in parts)
+            run["particle_steps_per_second"] = (run["fluid_particles"] *
+                                                sum(p["steps"] for p in parts) /
+                                                max(1e-9, run["wall_seconds"]))
+            run["notes"].append(f"restarted from a checkpoint: wall time of the {len(parts)} "
+                                "parts in solve.log summed (steps redone after a restart count)")
+        else:
+            run["wall_seconds"] = run["particle_steps_per_second"] = None
+            run["notes"].append("restarted from a checkpoint after a part that ended without its "
+                                "summary line (killed): wall time of the whole run not known")
     run["ok"] = run["status"] == "completed"
     if run["t_end"] and run["last_time_s"] is not None \
             and run["last_time_s"] < run["t_end"] * (1 - 1e-9):
@@ -186,7 +217,7 @@ def fmt(v, digits=3):
         return "—"
     if isinstance(v, float) and not math.isfinite(v):
         return str(v)
-    if isinstance(v, int) and not isinstance(v, bool):
+    if isinstance(v, (int, str)) and not isinstance(v, bool):
         return str(v)
     return f"{v:.{digits}g}"
 

@@ -194,6 +194,7 @@ RunOutcome Solver::run() {
 
 RunOutcome Solver::time_loop() {
   install_stop_handlers();
+  timers_.track_peak(peak_resident_bytes);
   wall_start_ = last_checkpoint_wall_ = wall_seconds();
   const double end = config_.time.end;
   if (const auto stale = remove_stale_temporaries(options_.out_dir))
@@ -650,12 +651,16 @@ void Solver::finish(const std::string& status) {
   progress_.finish();
   RunSummary summary;
   summary.steps = state_.step;
+  summary.process_steps = steps_this_run_;
+  summary.process_threads = omp_get_max_threads();
   summary.end_time = state_.time;
   summary.wall_seconds = wall_seconds() - wall_start_;
   summary.status = status;
   summary.phase_names = timers_.names();
   summary.phase_seconds = timers_.seconds();
   summary.peak_rss_bytes = peak_resident_bytes();
+  summary.peak_rss_start_bytes = timers_.peak_at_start();
+  summary.phase_peak_raise_bytes = timers_.peak_raises();
   summary.log = step_log_;
   finish_run_file(options_.out_dir, summary);
   std::ostringstream os;

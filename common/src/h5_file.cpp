@@ -213,6 +213,11 @@ Handle open_attribute(hid_t file, const std::filesystem::path& path, const std::
 }
 }  // namespace
 
+bool H5File::has_attribute(const std::string& object, const std::string& key) const {
+  return (object == "/" || exists(object)) &&
+         H5Aexists_by_name(id_, object.c_str(), key.c_str(), H5P_DEFAULT) > 0;
+}
+
 double H5File::attribute_double(const std::string& object, const std::string& key) const {
   auto attr = open_attribute(id_, path_, object, key);
   double v = 0;

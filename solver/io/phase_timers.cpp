@@ -1,5 +1,6 @@
 #include "io/phase_timers.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <numeric>
 #include <stdexcept>
@@ -7,13 +8,15 @@
 namespace bfsph::solver {
 
 PhaseTimers::ScopedPhase::ScopedPhase(ScopedPhase&& other) noexcept
-    : timers_(other.timers_), phase_(other.phase_), start_(other.start_) {
+    : timers_(other.timers_), phase_(other.phase_), outer_(other.outer_), start_(other.start_) {
   other.timers_ = nullptr;
 }
 
 void PhaseTimers::ScopedPhase::stop() {
   if (!timers_) return;
   timers_->seconds_[phase_] += std::chrono::duration<double>(Clock::now() - start_).count();
+  timers_->note_peak(phase_);
+  timers_->open_ = outer_;
   timers_ = nullptr;
 }
 
@@ -24,7 +27,28 @@ std::size_t PhaseTimers::index(std::string_view phase) {
 }
 
 PhaseTimers::ScopedPhase PhaseTimers::scope(std::string_view phase) {
-  return ScopedPhase(this, index(phase));
+  const auto k = index(phase);
+  note_peak(open_);  // a rise since the last check belongs to the scope it happened in
+  const auto outer = open_;
+  open_ = k;
+  return ScopedPhase(this, k, outer);
+}
+
+void PhaseTimers::track_peak(std::int64_t (*peak)()) {
+  peak_ = peak;
+  peak_at_start_ = last_peak_ = peak ? peak() : 0;
+  peak_raises_.fill(0);
+}
+
+void PhaseTimers::note_peak(std::size_t phase) {
+  if (!peak_) return;
+  const auto now = peak_();
+  if (now > last_peak_) peak_raises_[phase] += now - last_peak_;
+  last_peak_ = std::max(last_peak_, now);
+}
+
+std::vector<std::int64_t> PhaseTimers::peak_raises() const {
+  return {peak_raises_.begin(), peak_raises_.end()};
 }
 
 void PhaseTimers::add(std::string_view phase, double seconds) {
@@ -49,17 +73,31 @@ std::vector<double> PhaseTimers::seconds() const {
 
 void PhaseTimers::report(std::ostream& os) const {
   const double total = total_seconds();
-  char line[96];
-  std::snprintf(line, sizeof line, "%-14s %12s %8s\n", "phase", "seconds", "share");
+  constexpr double mib = 1 << 20;
+  char line[128];
+  std::snprintf(line, sizeof line, "%-14s %12s %8s%s\n", "phase", "seconds", "share",
+                peak_ ? "  peak raise [MiB]" : "");
   os << line;
   for (std::size_t k = 0; k < phase_names.size(); ++k) {
     const double share = total > 0 ? 100 * seconds_[k] / total : 0;
-    std::snprintf(line, sizeof line, "%-14s %12.3f %7.1f%%\n", std::string(phase_names[k]).c_str(),
+    std::snprintf(line, sizeof line, "%-14s %12.3f %7.1f%%", std::string(phase_names[k]).c_str(),
                   seconds_[k], share);
     os << line;
+    if (peak_) {
+      std::snprintf(line, sizeof line, " %17.1f", static_cast<double>(peak_raises_[k]) / mib);
+      os << line;
+    }
+    os << "\n";
   }
-  std::snprintf(line, sizeof line, "%-14s %12.3f %7.1f%%\n", "total", total, total > 0 ? 100.0 : 0);
+  std::snprintf(line, sizeof line, "%-14s %12.3f %7.1f%%", "total", total, total > 0 ? 100.0 : 0);
   os << line;
+  if (peak_) {
+    std::snprintf(line, sizeof line, " %17.1f (peak %.1f MiB, %.1f before the first step)",
+                  static_cast<double>(last_peak_ - peak_at_start_) / mib,
+                  static_cast<double>(last_peak_) / mib, static_cast<double>(peak_at_start_) / mib);
+    os << line;
+  }
+  os << "\n";
 }
 
 }  // namespace bfsph::solver

@@ -1,13 +1,16 @@
 // Wall-clock time per solver phase (after CabanaPD's timers): the run report and run.h5 say where
-// the time went, e.g. the share spent in the pressure solve.
+// the time went, e.g. the share spent in the pressure solve; and, once track_peak() is on, which
+// phase raised the process's peak memory (what to shrink to fit a finer dx in the same RAM).
 //
 //   PhaseTimers timers;
+//   timers.track_peak(peak_resident_bytes);            // optional
 //   { auto t = timers.scope("ppe_solve"); solve(); }   // adds the scope's duration
 //   timers.report(std::cout);
 #pragma once
 
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -22,7 +25,7 @@ class PhaseTimers {
       "neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"};
 
   // Adds the time from construction to stop() or destruction to its phase. Phases do not nest:
-  // an inner scope's time is counted in both phases.
+  // an inner scope's time is counted in both phases (a peak raise only in the inner one).
   class ScopedPhase {
    public:
     ScopedPhase(ScopedPhase&& other) noexcept;
@@ -34,10 +37,10 @@ class PhaseTimers {
 
    private:
     friend class PhaseTimers;
-    ScopedPhase(PhaseTimers* timers, std::size_t phase)
-        : timers_(timers), phase_(phase), start_(Clock::now()) {}
+    ScopedPhase(PhaseTimers* timers, std::size_t phase, std::size_t outer)
+        : timers_(timers), phase_(phase), outer_(outer), start_(Clock::now()) {}
     PhaseTimers* timers_;
-    std::size_t phase_;
+    std::size_t phase_, outer_;  // outer_: the phase open when this one started
     Clock::time_point start_;
   };
 
@@ -50,12 +53,23 @@ class PhaseTimers {
   std::vector<std::string> names() const;  // in phase_names order
   std::vector<double> seconds() const;     // same order as names()
 
-  // Table of phase, seconds and share of the total.
+  // From now on, `peak` (bytes, never decreasing, e.g. peak_resident_bytes) is read at the start
+  // and end of every scope: a rise inside a scope is its phase's, a rise between scopes "other"'s.
+  void track_peak(std::int64_t (*peak)());
+  std::int64_t peak_at_start() const { return peak_at_start_; }  // when track_peak was called
+  std::vector<std::int64_t> peak_raises() const;                 // same order as names()
+
+  // Table of phase, seconds and share of the total (and the peak raise, if tracked).
   void report(std::ostream& os) const;
 
  private:
   static std::size_t index(std::string_view phase);
+  void note_peak(std::size_t phase);
   std::array<double, phase_names.size()> seconds_{};
+  std::int64_t (*peak_)() = nullptr;
+  std::int64_t peak_at_start_ = 0, last_peak_ = 0;
+  std::size_t open_ = phase_names.size() - 1;  // the innermost open scope's phase, else "other"
+  std::array<std::int64_t, phase_names.size()> peak_raises_{};
 };
 
 using ScopedPhase = PhaseTimers::ScopedPhase;

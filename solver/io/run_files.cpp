@@ -211,6 +211,11 @@ void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
     throw RunError(path.string() + ": " + std::to_string(summary.phase_names.size()) +
                    " timing phase names but " + std::to_string(summary.phase_seconds.size()) +
                    " times");
+  if (!summary.phase_peak_raise_bytes.empty() &&
+      summary.phase_peak_raise_bytes.size() != summary.phase_names.size())
+    throw RunError(path.string() + ": " + std::to_string(summary.phase_names.size()) +
+                   " timing phase names but " +
+                   std::to_string(summary.phase_peak_raise_bytes.size()) + " peak raises");
   const auto n = log.step.size();
   if (log.time.size() != n || log.dt.size() != n || log.ppe_iterations.size() != n ||
       log.ppe_residual.size() != n)
@@ -227,6 +232,8 @@ void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
     auto file = H5File::create(tmp);
     write_start(file, start);
     file.set_attribute("/", "steps", summary.steps);
+    file.set_attribute("/", "process_steps", summary.process_steps);
+    file.set_attribute("/", "process_threads", summary.process_threads);
     file.set_attribute("/", "end_time", summary.end_time);
     file.set_attribute("/", "wall_seconds", summary.wall_seconds);
     file.set_attribute("/", "status", summary.status);
@@ -234,6 +241,10 @@ void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
     file.write("/timing/seconds", summary.phase_seconds);
     const std::int64_t peak[] = {summary.peak_rss_bytes};
     file.write("/timing/peak_rss_bytes", std::span<const std::int64_t>(peak));
+    const std::int64_t peak_start[] = {summary.peak_rss_start_bytes};
+    file.write("/timing/peak_rss_start_bytes", std::span<const std::int64_t>(peak_start));
+    file.write("/timing/peak_raise_bytes",
+               std::span<const std::int64_t>(summary.phase_peak_raise_bytes));
     file.write("/log/step", log.step);
     file.write("/log/time", log.time);
     file.write("/log/dt", log.dt);

@@ -62,19 +62,24 @@ struct StepLog {
 };
 
 struct RunSummary {
-  std::int64_t steps = 0;
+  std::int64_t steps = 0;            // the run's last step (a restarted run counts from step 0)
+  std::int64_t process_steps = 0;    // the steps this process took (what wall_seconds timed)
+  std::int64_t process_threads = 0;  // this process's (the root "threads" is the first process's)
   double end_time = 0;
-  double wall_seconds = 0;
-  std::string status;                    // "completed" | "interrupted" | "failed: <cause>"
-  std::vector<std::string> phase_names;  // e.g. PhaseTimers::names()
-  std::vector<double> phase_seconds;     // e.g. PhaseTimers::seconds()
-  std::int64_t peak_rss_bytes = 0;       // this process's peak resident set (peak_resident_bytes)
+  double wall_seconds = 0;                // this process's
+  std::string status;                     // "completed" | "interrupted" | "failed: <cause>"
+  std::vector<std::string> phase_names;   // e.g. PhaseTimers::names()
+  std::vector<double> phase_seconds;      // e.g. PhaseTimers::seconds()
+  std::int64_t peak_rss_bytes = 0;        // this process's peak resident set (peak_resident_bytes)
+  std::int64_t peak_rss_start_bytes = 0;  // that peak before the first step (case, state, buffers)
+  std::vector<std::int64_t> phase_peak_raise_bytes;  // PhaseTimers::peak_raises(), by phase_names
   StepLog log;
 };
 
 // Rewrites OUT/run.h5 (atomically) with what write_run_file put there plus attributes steps,
-// end_time, wall_seconds, status, /timing/{names (newline-joined text), seconds, peak_rss_bytes}
-// and /log/{step,time,dt,ppe_iterations,ppe_residual}. May be called more than once (e.g. at every
+// process_steps, process_threads, end_time, wall_seconds, status, /timing/{names (newline-joined
+// text), seconds, peak_rss_bytes, peak_rss_start_bytes, peak_raise_bytes (by name)} and
+// /log/{step,time,dt,ppe_iterations,ppe_residual}. May be called more than once (e.g. at every
 // checkpoint): each call replaces the previous end-of-run data. Throws RunError if run.h5 is
 // missing or unreadable, or the summary's arrays disagree in length.
 void finish_run_file(const std::filesystem::path& out_dir, const RunSummary& summary);

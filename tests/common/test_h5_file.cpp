@@ -79,12 +79,16 @@ TEST(H5File, Float32StorageIsReadBackAsDouble) {
   {
     auto f = H5File::create(dir.path() / "a.h5");
     f.write("/g/v", v, Storage::float32);
+    f.set_attribute("/", "k", std::int64_t{7});
     f.close();
   }
   auto f = H5File::open_read(dir.path() / "a.h5");
   EXPECT_EQ(f.read_doubles("/g/v"), v);
   EXPECT_FALSE(f.exists("/g/w"));
   EXPECT_FALSE(f.exists("/h/w"));
+  EXPECT_TRUE(f.has_attribute("/", "k"));
+  EXPECT_FALSE(f.has_attribute("/", "j"));
+  EXPECT_FALSE(f.has_attribute("/h", "k"));
 }
 
 }  // namespace

@@ -54,5 +54,18 @@ TEST(SummaryJson, HasTheDocumentedKeys) {
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
 }
 
+TEST(SummaryJson, TheRateOfARestartedRunDividesItsLastProcessSteps) {
+  SummaryData d;
+  d.run.status = "completed";
+  d.run.steps = 100;         // from step 0
+  d.run.process_steps = 40;  // the restart's own, which wall_seconds timed
+  d.run.wall_seconds = 2;
+  d.fluid_initial = d.fluid_final = 100;
+  const auto json = summary_json(d);
+  for (const char* key :
+       {"\"steps\": 100", "\"process_steps\": 40", "\"particle_steps_per_second\": 2000"})
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+}
+
 }  // namespace
 }  // namespace bfsph::post

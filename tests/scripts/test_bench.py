@@ -157,6 +157,19 @@ class Parsing(unittest.TestCase):
         with self.assertRaises(ValueError):
             bench.difference(b, a)
 
+    def test_memory_table_splits_the_peak_by_phase(self):
+        run1 = {"peak_rss_start_bytes": 1000 * 10, "peak_raise_bytes": {"neighbours": 400 * 10,
+                                                                         "ppe_solve": 600 * 10}}
+        size = {"case": "cadam_bump", "dx": 0.02, "particles": {"fluid": 8, "total": 10},
+                "runs": {"1": run1, "2": {}}}
+        lines = bench.memory_table({"sizes": [size, dict(size, runs={"1": {}})]})
+        rows = [l for l in lines if l.startswith("| cadam_bump")]
+        self.assertEqual(len(rows), 1)  # a size measured without the split has no row
+        cells = [c.strip() for c in rows[0].split("|")[1:-1]]
+        # before, neighbours, operators, assembly, solve, shifting, output, other, peak
+        self.assertEqual(cells[3:12], ["1000", "400", "0", "0", "600", "0", "0", "0", "2000"])
+        self.assertEqual(bench.memory_table({"sizes": []}), [])
+
     def test_sizes_argument(self):
         self.assertEqual(bench.parse_sizes("cadam_bump:0.04:2:4,bench_basin:0.01:1:1"),
                          [("cadam_bump", 0.04, 2, 4), ("bench_basin", 0.01, 1, 1)])

@@ -36,13 +36,27 @@ class ReportTest(unittest.TestCase):
             with open(os.path.join(runs, name, "summary.json"), "w") as f:
                 json.dump(s, f)
         os.makedirs(os.path.join(runs, "flume-0.005-t1"))  # preprocessed at most: no summary
-        # A run continued from its checkpoint: run.h5 timed only the last part.
-        os.makedirs(os.path.join(runs, "basin-0.1-t1"))
-        with open(os.path.join(runs, "basin-0.1-t1", "summary.json"), "w") as f:
-            json.dump(summary("basin", 500, 80, 1.0, 0.02), f)
-        with open(os.path.join(runs, "basin-0.1-t1", "solve.log"), "w") as f:
-            f.write("2026-01-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles\n"
-                    "2026-01-01T00:01:00Z restart at t = 0.500000 s, step 40, 600 particles\n")
+        # Runs continued from their checkpoint: run.h5 timed only the last part.
+        for name, log in [
+                ("basin-0.1-t1",
+                 "2026-01-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles, 2 threads\n"
+                 "2026-01-01T00:00:59Z interrupted at t = 0.5 s after 40 steps in this run "
+                 "(30.0 s wall, 1e3 particle-steps/s); wall corrections 0\n"
+                 "2026-01-01T00:01:00Z restart at t = 0.500000 s, step 40, 600 particles, "
+                 "1 threads\n"
+                 "2026-01-01T00:02:00Z completed at t = 1 s after 40 steps in this run "
+                 "(1.0 s wall, 2e4 particle-steps/s); wall corrections 0\n"),
+                ("basin-0.2-t1",  # the first part was killed: no end line
+                 "2026-01-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles, 2 threads\n"
+                 "2026-01-01T00:01:00Z restart at t = 0.500000 s, step 40, 600 particles, "
+                 "2 threads\n"
+                 "2026-01-01T00:02:00Z completed at t = 1 s after 40 steps in this run "
+                 "(1.0 s wall, 2e4 particle-steps/s); wall corrections 0\n")]:
+            os.makedirs(os.path.join(runs, name))
+            with open(os.path.join(runs, name, "summary.json"), "w") as f:
+                json.dump(summary("basin", 500, 80, 1.0, 0.02), f)
+            with open(os.path.join(runs, name, "solve.log"), "w") as f:
+                f.write(log)
         for case in ("flume", "unrun_case"):
             os.makedirs(os.path.join(geo, case))
             open(os.path.join(geo, case, "case.toml"), "w").close()
@@ -84,16 +98,25 @@ class ReportTest(unittest.TestCase):
         self.assertIn("cavity u_rmse_vs_ghia = 0.05", failed[10])
         self.assertIn("cavity Re = 100", failed[10])
         self.assertIn("`unrun_case`: no folder", self.md)
-        self.assertIn("**Run folders:** 5 (3 completed to their end time, 2 missing, failed or "
+        self.assertIn("**Run folders:** 6 (4 completed to their end time, 2 missing, failed or "
                       "incomplete)", self.md)
 
-    def test_a_restarted_run_shows_no_wall_time(self):
+    def test_a_restarted_run_sums_its_parts(self):
         _, _, _, particles, steps, wall, threads, rate, _, status, metric, _ = \
             self.row("basin-0.1-t1")
-        self.assertEqual((particles, steps, wall, rate, status), ("500", "80", "—", "—",
-                                                                  "completed"))
-        self.assertIn("restarted from a checkpoint", metric)
-        self.assertFalse(os.path.exists(os.path.join(self.out, "plots", "basin.dat")))
+        # 500 fluid particles x (40 + 40) steps / (30 + 1) s
+        self.assertEqual((particles, steps, wall, threads, rate, status),
+                         ("500", "80", "31.0", "1/2", "1 290", "completed"))
+        self.assertIn("wall time of the 2 parts in solve.log summed", metric)
+
+    def test_a_restart_after_a_killed_part_shows_no_wall_time(self):
+        _, _, _, particles, steps, wall, threads, rate, _, status, metric, _ = \
+            self.row("basin-0.2-t1")
+        self.assertEqual((particles, steps, wall, threads, rate), ("500", "80", "—", "2", "—"))
+        self.assertIn("ended without its summary line", metric)
+        with open(os.path.join(self.out, "plots", "basin.dat")) as f:  # basin-0.1's point alone
+            points = [l.split() for l in f if l.strip() and not l.startswith("#")]
+        self.assertEqual(points, [["31", "0.02", "0.1"]])
 
     def test_machine_and_commit(self):
         self.assertRegex(self.md, r"\*\*Machine:\*\* .+, \d+ (cores|CPUs)")

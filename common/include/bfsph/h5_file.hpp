@@ -33,6 +33,7 @@ class H5File {
   void set_attribute(const std::string& object, const std::string& key, const std::string& value);
 
   bool exists(const std::string& name) const;
+  bool has_attribute(const std::string& object, const std::string& key) const;
   std::vector<double> read_doubles(const std::string& name) const;
   std::vector<std::int64_t> read_int64(const std::string& name) const;
   std::vector<std::int32_t> read_int32(const std::string& name) const;

@@ -63,5 +63,53 @@ TEST(PhaseTimers, NamesSecondsAndReport) {
   EXPECT_THROW((void)timers.scope("ppe-solve"), std::invalid_argument);
 }
 
+// A fake peak the test raises by hand: each rise belongs to the scope it happens in, a rise
+// between scopes to "other", and nested scopes do not count one rise twice.
+std::int64_t fake_peak_bytes = 0;
+std::int64_t fake_peak() {
+  return fake_peak_bytes;
+}
+
+TEST(PhaseTimers, PeakRaisesGoToThePhaseThatCausedThem) {
+  fake_peak_bytes = 1000;
+  PhaseTimers timers;
+  timers.track_peak(fake_peak);
+  EXPECT_EQ(timers.peak_at_start(), 1000);
+  {
+    auto t = timers.scope("neighbours");
+    fake_peak_bytes += 200;
+  }
+  fake_peak_bytes += 30;  // outside every scope
+  {
+    auto t = timers.scope("ppe_solve");
+    fake_peak_bytes += 500;
+    {
+      auto inner = timers.scope("output");
+      fake_peak_bytes += 7;
+    }
+    fake_peak_bytes += 11;  // back in ppe_solve
+  }
+  { auto t = timers.scope("neighbours"); }  // no rise: nothing added
+  const auto raises = timers.peak_raises();
+  ASSERT_EQ(raises.size(), timers.names().size());
+  EXPECT_EQ(raises[0], 200);  // neighbours
+  EXPECT_EQ(raises[3], 511);  // ppe_solve
+  EXPECT_EQ(raises[5], 7);    // output, inside ppe_solve
+  EXPECT_EQ(raises[6], 30);   // other
+  EXPECT_EQ(raises[1] + raises[2] + raises[4], 0);
+  std::ostringstream os;
+  timers.report(os);
+  EXPECT_NE(os.str().find("peak raise [MiB]"), std::string::npos) << os.str();
+}
+
+TEST(PhaseTimers, NoPeakColumnUnlessTracked) {
+  PhaseTimers timers;
+  { auto t = timers.scope("operators"); }
+  std::ostringstream os;
+  timers.report(os);
+  EXPECT_EQ(os.str().find("peak"), std::string::npos) << os.str();
+  for (const auto r : timers.peak_raises()) EXPECT_EQ(r, 0);
+}
+
 }  // namespace
 }  // namespace bfsph::solver

@@ -372,6 +372,8 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
 
   RunSummary summary;
   summary.steps = 3;
+  summary.process_steps = 2;  // a restarted process
+  summary.process_threads = 1;
   summary.end_time = 0.03;
   summary.wall_seconds = 1.5;
   summary.status = "interrupted";
@@ -382,6 +384,8 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   // A second call (e.g. at the next checkpoint) replaces the end-of-run data.
   summary.status = "completed";
   summary.peak_rss_bytes = peak_resident_bytes();
+  summary.peak_rss_start_bytes = summary.peak_rss_bytes - 300;
+  summary.phase_peak_raise_bytes = {100, 200};
   finish_run_file(dir.path(), summary);
   EXPECT_TRUE(temporary_files(dir.path()).empty());
 
@@ -394,6 +398,8 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   EXPECT_EQ(f.read_int32("/walls/kind").size(),
             data.particles.size() - data.particles.count(ParticleKind::fluid));
   EXPECT_EQ(f.attribute_int("/", "steps"), 3);
+  EXPECT_EQ(f.attribute_int("/", "process_steps"), 2);
+  EXPECT_EQ(f.attribute_int("/", "process_threads"), 1);
   EXPECT_EQ(f.attribute_double("/", "end_time"), 0.03);
   EXPECT_EQ(f.attribute_double("/", "wall_seconds"), 1.5);
   EXPECT_EQ(f.attribute_text("/", "status"), "completed");
@@ -403,6 +409,9 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   EXPECT_GT(summary.peak_rss_bytes, 1 << 20);
   EXPECT_EQ(f.read_int64("/timing/peak_rss_bytes"),
             std::vector<std::int64_t>{summary.peak_rss_bytes});
+  EXPECT_EQ(f.read_int64("/timing/peak_rss_start_bytes"),
+            std::vector<std::int64_t>{summary.peak_rss_bytes - 300});
+  EXPECT_EQ(f.read_int64("/timing/peak_raise_bytes"), (std::vector<std::int64_t>{100, 200}));
   EXPECT_EQ(f.read_int64("/log/step"), summary.log.step);
   EXPECT_EQ(f.read_doubles("/log/time"), summary.log.time);
   EXPECT_EQ(f.read_doubles("/log/dt"), summary.log.dt);

@@ -366,6 +366,13 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
   const auto rb2 = solve(b, "--quiet --threads 1 --restart");
   ASSERT_EQ(rb2.status, 0) << rb2.output;
   EXPECT_EQ(run_status(b), "completed");
+  {
+    // run.h5 times the restart alone: its step count must be the restart's, not the run's.
+    const auto run_b = H5File::open_read(run_file_path(b));
+    EXPECT_EQ(run_b.attribute_int("/", "steps"), steps_a);
+    EXPECT_EQ(run_b.attribute_int("/", "process_steps"), steps_a - stopped.step);
+    EXPECT_EQ(run_b.attribute_int("/", "process_threads"), 1);
+  }
 
   const auto snaps_a = read_all_snapshots(a), snaps_b = read_all_snapshots(b);
   ASSERT_EQ(snaps_a.size(), 5u);

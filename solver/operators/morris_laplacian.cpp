@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "operators/rewritten_buffer.hpp"
 #include "operators/stencil.hpp"
 
 namespace bfsph::operators {
@@ -13,7 +14,7 @@ void MorrisLaplacian::compute(const NeighbourList& nl, std::span<const double> v
   if (volume.size() != nl.particle_count())
     throw std::invalid_argument("MorrisLaplacian: volume size mismatch");
   nl_ = &nl;
-  weight_ij_.resize(nl.pair_count());
+  resize_for_overwrite(weight_ij_, nl.pair_count());
   const auto neighbours = nl.neighbours();
   const auto dw_xi = nl.dw_xi_ij(), dw_zeta = nl.dw_zeta_ij();
   const auto n = static_cast<std::int64_t>(nl.particle_count());

@@ -8,12 +8,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "operators/rewritten_buffer.hpp"
+
 namespace bfsph::operators {
 
 template <class T>
 void NeighbourList::resize_counted(std::vector<T>& v, std::size_t n) {
-  if (n > v.capacity()) ++buffer_growths_;
-  v.resize(n);
+  if (resize_for_overwrite(v, n)) ++buffer_growths_;
 }
 
 void NeighbourList::build(std::span<const double> xi, std::span<const double> zeta) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "operators/rewritten_buffer.hpp"
 #include "operators/stencil.hpp"
 
 namespace bfsph::operators {
@@ -17,7 +18,7 @@ void TransformedOperators::update(const Sph2Geometry& geometry, std::span<const 
     throw std::invalid_argument("TransformedOperators: dh/d2h size mismatch");
   nl_ = &nl;
   const std::size_t pairs = nl.pair_count();
-  laplacian_ij_.resize(pairs);
+  resize_for_overwrite(laplacian_ij_, pairs);
   dh_.assign(dh.begin(), dh.end());
 
   const auto& sph2 = geometry.second_derivatives();
@@ -25,8 +26,8 @@ void TransformedOperators::update(const Sph2Geometry& geometry, std::span<const 
   second_order_ = second_order;
   gradient_ = &geometry.gradient();
   if (second_order) {
-    gradient2_xi_ij_.resize(pairs);
-    gradient2_zeta_ij_.resize(pairs);
+    resize_for_overwrite(gradient2_xi_ij_, pairs);
+    resize_for_overwrite(gradient2_zeta_ij_, pairs);
   }
   const auto offsets = nl.offsets();
   const auto ni = static_cast<std::int64_t>(n);

@@ -32,7 +32,10 @@ std::size_t assemble_ppe(const operators::NeighbourList& nl, std::span<const dou
   // Every row holds its neighbours and the diagonal (identity rows store zeros off it), so the
   // pattern is known before any value: offsets[i] + i is where row i starts.
   a.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  a.resizeNonZeros(static_cast<Eigen::Index>(nl.pair_count() + n));
+  // resize() emptied the storage, so growing it copies nothing; 1/8 headroom (as the pair
+  // buffers, operators/rewritten_buffer.hpp) keeps a creeping pair count from reallocating the
+  // matrix on every new maximum, which resizeNonZeros (exact size) would.
+  a.data().resize(static_cast<Eigen::Index>(nl.pair_count() + n), 0.125);
   int* outer = a.outerIndexPtr();
   int* inner = a.innerIndexPtr();
   double* values = a.valuePtr();

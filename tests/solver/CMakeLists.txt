@@ -7,6 +7,7 @@ bfsph_add_test(test_solver_operators
   test_fallback.cpp
   test_convergence.cpp
   test_adjoint_divergence.cpp
+  test_rewritten_buffer.cpp
 )
 target_link_libraries(test_solver_operators PRIVATE bfsph_operators)
 add_subdirectory(io)

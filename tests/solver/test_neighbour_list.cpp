@@ -80,6 +80,28 @@ TEST(NeighbourList, RebuildReusesBuffersAndIsDeterministic) {
   EXPECT_EQ(nl.buffer_growths(), growths);
 }
 
+TEST(NeighbourList, AFewMorePairsThanLastStepDoNotReallocate) {
+  // A compressing flow: each rebuild finds a few more pairs than the last. The pair arrays keep
+  // headroom instead of reallocating (and copying) on every new maximum.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> xi(4000), zeta(4000);
+  for (std::size_t i = 0; i < xi.size(); ++i) {
+    xi[i] = u(rng);
+    zeta[i] = u(rng);
+  }
+  NeighbourList nl(Kernel::from_spacing(0.02));
+  nl.build(xi, zeta);
+  const std::size_t growths = nl.buffer_growths(), first_pairs = nl.pair_count();
+  for (int step = 0; step < 4; ++step) {
+    for (auto& z : zeta) z *= 0.99;  // 1 % closer in ζ: about 1 % more pairs per step
+    nl.build(xi, zeta);
+  }
+  EXPECT_GT(nl.pair_count(), first_pairs);
+  EXPECT_LT(nl.pair_count(), first_pairs + first_pairs / 8);
+  EXPECT_EQ(nl.buffer_growths(), growths);
+}
+
 TEST(NeighbourList, EmptyAndSingleParticle) {
   NeighbourList nl(Kernel::from_spacing(0.1));
   nl.build({}, {});

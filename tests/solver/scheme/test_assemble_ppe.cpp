@@ -92,6 +92,26 @@ TEST_P(AssemblePpe, PatternIsTheNeighbourListPlusTheDiagonal) {
   }
 }
 
+TEST(AssemblePpeStorage, ReassemblyWithAFewMoreEntriesKeepsTheMatrixStorage) {
+  // As the pair buffers: a pair count creeping up must not reallocate the matrix every step.
+  Assembled p(0.0, 0.0);
+  const double* values = p.a.valuePtr();
+  const auto allocated = p.a.data().allocatedSize();
+  EXPECT_GE(allocated, p.a.nonZeros() + p.a.nonZeros() / 8);
+  for (auto& z : p.s.zeta) z *= 0.98;  // more pairs, within the headroom
+  p.nl.build(p.s.xi, p.s.zeta);
+  p.geometry.update(p.nl, p.s.volume);
+  const std::vector<double> zero(p.s.size(), 0.0);
+  p.ops.update(p.geometry, zero, zero);
+  wall_extrapolation(p.nl, p.s.kind, p.walls);
+  const PpeInputs in{p.s.kind,    p.surface, p.surface_q, p.divergence, p.density,
+                     p.reference, p.rho,     p.alpha,     p.dt};
+  assemble_ppe(p.nl, p.ops.laplacian_ij(), p.walls, in, p.a, p.rhs);
+  EXPECT_GT(static_cast<std::size_t>(p.a.nonZeros()), static_cast<std::size_t>(allocated) * 8 / 9);
+  EXPECT_EQ(static_cast<std::size_t>(p.a.nonZeros()), p.nl.pair_count() + p.s.size());
+  EXPECT_EQ(p.a.valuePtr(), values);
+}
+
 TEST_P(AssemblePpe, EveryRowHasAUnitDiagonal) {
   const Assembled p(GetParam(), 0.0);
   for (Eigen::Index r = 0; r < p.a.rows(); ++r)

@@ -64,7 +64,7 @@ SOLVER_SIZES_SOME = [("bench_basin", 0.01, ["bicgstab_amg", "bicgstab_amg+amg_re
 QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
 
 # Saved results of an older measurement method are not reused.
-METHOD = "restart-1-vs-1+N"
+METHOD = "restart-1-vs-1+N"  # with --repeat, the fastest of the repeats
 
 PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
 COMPUTE_PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
@@ -326,15 +326,26 @@ def difference(a: dict, b: dict) -> dict:
             "wall_seconds": [a["wall_seconds"], b["wall_seconds"]]}
 
 
+def fastest(runs: list) -> dict:
+    """Of repeated runs of the same steps (the same results, by the bit-identical restart), the one
+    with the least compute time (wall minus output): the VM's noise only ever adds time."""
+    return min(runs, key=lambda m: m["wall_seconds"] - m["phases"].get("output", 0.0))
+
+
 def measure(args, case_dir: Path, run_base: Path, threads: int, n: int, warm_dir: Path) -> dict:
-    """Restarts from warm_dir's checkpoint for 1 and for 1 + n steps; their difference."""
-    a = solve(args, case_dir, run_base.with_name(run_base.name + "-a"), threads, 1, warm_dir)
-    if a["exit_code"] != 0:
-        return a
-    b = solve(args, case_dir, run_base.with_name(run_base.name + "-b"), threads, 1 + n, warm_dir)
-    if b["exit_code"] != 0:
-        return b
-    return difference(a, b)
+    """Restarts from warm_dir's checkpoint for 1 and for 1 + n steps, each args.repeat times
+    (interleaved), the fastest of each; their difference."""
+    runs = {"a": [], "b": []}
+    for _ in range(max(1, getattr(args, "repeat", 1))):
+        for key, steps in (("a", 1), ("b", 1 + n)):
+            m = solve(args, case_dir, run_base.with_name(f"{run_base.name}-{key}"), threads, steps,
+                      warm_dir)
+            if m["exit_code"] != 0:
+                return m
+            runs[key].append(m)
+    d = difference(fastest(runs["a"]), fastest(runs["b"]))
+    d["repeats"] = len(runs["b"])
+    return d
 
 
 def size_result(args, case: str, dx: float, w: int, n: int, nthreads: int) -> dict:
@@ -729,7 +740,8 @@ def markdown(report: dict) -> str:
              + ", ".join(f"`{s}`" for s in COMMON_SETS)
              + " (no output inside a run); a warm-up run of W steps; then, per thread count (1, all cores), "
              "two `bfsph-solve --restart` runs from its checkpoint, `--max-steps 1` and `--max-steps 1+N`, "
-             "under `/usr/bin/time -v`. A restarted process times only its own steps (`run.h5` "
+             f"under `/usr/bin/time -v`, each run {report.get('repeat', 1)} time(s), interleaved, "
+             "the fastest counting (noise on a shared VM only adds time). A restarted process times only its own steps (`run.h5` "
              "/timing, /log); the difference of the two, divided by N, leaves out the warm-up, the "
              "start-up and the first step of a process (which allocates and first touches every "
              "buffer), and all thread counts and solvers time the same steps. Seconds per step = "
@@ -865,6 +877,8 @@ def main(argv=None) -> int:
     ap.add_argument("--solver-sizes", help="case:dx,... (default: SOLVER_SIZES)")
     ap.add_argument("--tolerances", help="comma-separated ppe.tolerance values (default: 1e-8,1e-6)")
     ap.add_argument("--threads", type=int, default=os.cpu_count(), help="the 'all cores' count")
+    ap.add_argument("--repeat", type=int, default=2,
+                    help="runs of each restart (1 and 1+N steps); the fastest counts (default 2)")
     ap.add_argument("--profile", nargs="?", const="auto", default=None,
                     help="perf profile at case:dx (default: the size nearest 1e5 fluid particles)")
     ap.add_argument("--profile-top", type=int, default=15)
@@ -915,6 +929,7 @@ def main(argv=None) -> int:
     report = {"command": command.strip(), "json": rel(args.report.with_suffix(".json")),
               "started_utc": utc_now(),
               "machine": machine_info(), "git": git_info(), "threads_all": args.threads,
+              "repeat": args.repeat,
               "solvers": solvers, "default_solver": default_solver, "tolerances": tolerances, "sizes": [], "solver_comparison": []}
     args.out_dir.mkdir(parents=True, exist_ok=True)
     previous = {}

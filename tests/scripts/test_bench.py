@@ -170,6 +170,12 @@ class Parsing(unittest.TestCase):
         self.assertEqual(cells[3:12], ["1000", "400", "0", "0", "600", "0", "0", "0", "2000"])
         self.assertEqual(bench.memory_table({"sizes": []}), [])
 
+    def test_fastest_of_repeated_runs(self):
+        runs = [{"wall_seconds": 5.0, "phases": {"output": 0.5}, "tag": "slow"},
+                {"wall_seconds": 4.8, "phases": {"output": 1.0}, "tag": "fast"},  # 3.8 s compute
+                {"wall_seconds": 4.9, "phases": {}, "tag": "mid"}]
+        self.assertEqual(bench.fastest(runs)["tag"], "fast")
+
     def test_sizes_argument(self):
         self.assertEqual(bench.parse_sizes("cadam_bump:0.04:2:4,bench_basin:0.01:1:1"),
                          [("cadam_bump", 0.04, 2, 4), ("bench_basin", 0.01, 1, 1)])

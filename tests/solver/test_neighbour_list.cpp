@@ -56,14 +56,24 @@ TEST(NeighbourList, MatchesBruteForceOnRandomParticles) {
   }
 }
 
-TEST(NeighbourList, RebuildReusesBuffersAndIsDeterministic) {
-  std::mt19937_64 rng(3);
+struct Positions {
+  std::vector<double> xi, zeta;
+};
+
+// n particles uniformly at random in the unit square.
+Positions random_unit_square(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<double> xi(2000), zeta(2000);
-  for (std::size_t i = 0; i < xi.size(); ++i) {
-    xi[i] = u(rng);
-    zeta[i] = u(rng);
+  Positions p{std::vector<double>(n), std::vector<double>(n)};
+  for (std::size_t i = 0; i < n; ++i) {
+    p.xi[i] = u(rng);
+    p.zeta[i] = u(rng);
   }
+  return p;
+}
+
+TEST(NeighbourList, RebuildReusesBuffersAndIsDeterministic) {
+  auto [xi, zeta] = random_unit_square(2000, 3);
   NeighbourList nl(Kernel::from_spacing(0.02));
   nl.build(xi, zeta);
   const std::size_t growths = nl.buffer_growths();
@@ -83,13 +93,7 @@ TEST(NeighbourList, RebuildReusesBuffersAndIsDeterministic) {
 TEST(NeighbourList, AFewMorePairsThanLastStepDoNotReallocate) {
   // A compressing flow: each rebuild finds a few more pairs than the last. The pair arrays keep
   // headroom instead of reallocating (and copying) on every new maximum.
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<double> xi(4000), zeta(4000);
-  for (std::size_t i = 0; i < xi.size(); ++i) {
-    xi[i] = u(rng);
-    zeta[i] = u(rng);
-  }
+  auto [xi, zeta] = random_unit_square(4000, 5);
   NeighbourList nl(Kernel::from_spacing(0.02));
   nl.build(xi, zeta);
   const std::size_t growths = nl.buffer_growths(), first_pairs = nl.pair_count();

@@ -11,6 +11,9 @@ particle-steps per second, PPE share, status and the case's error metric(s):
     recomputed from the run's snapshots, H = the case's [[fluid]] level,
   - every number in a "cavity" object of summary.json (the planned lid_driven_cavity case);
     keys containing "error" or "rmse" are plotted.
+Each case README's block between "<!-- make report: begin -->" and "<!-- make report: end -->"
+is rewritten with that case's rows (a README without the markers, or a case without a run
+folder, is left alone), so the READMEs' current tables are the batch's.
 Whatever is absent is skipped and said so. A folder without summary.json, or with a status other
 than "completed", is still a row; a case of GEOMETRIES/ with no run folder is listed as not run.
 Per case, a log-log plot of each error metric against wall time, one point per run (labelled by
@@ -340,6 +343,63 @@ def sort_key(r):
             -(r["dx"] or 0), r["name"])
 
 
+RUN_COLUMNS = ("dx [m] | end time [s] | fluid particles | steps | wall [s] | threads | "
+               "particle-steps/s | PPE share | status | error metric | folder")
+
+
+def run_row(r, rel_runs, with_case=True):
+    """One markdown table row of a run; folder links relative to the table's file (rel_runs)."""
+    metrics = [f"{md_escape(m['label'])} = {fmt(m['value'])}{(' ' + m['unit']) if m['unit'] else ''}"
+               for m in r["metrics"]] + [md_escape(n) for n in r["notes"]]
+    status = r["status"] if r["ok"] else f"**{r['status']}**"
+    share = r["ppe_solve_share"]
+    cells = [md_escape(r["case"])] if with_case else []
+    cells += [fmt(r["dx"], 6), fmt(r["t_end"], 6),
+              fmt_int(r["fluid_particles"]), fmt_int(r["steps"]),
+              "—" if r["wall_seconds"] is None else f"{r['wall_seconds']:.1f}",
+              fmt(r["threads"]), fmt_int(r["particle_steps_per_second"]),
+              "—" if share is None else f"{100 * share:.0f} %", md_escape(status),
+              "<br>".join(metrics) if metrics else "no error metric",
+              f"[`{md_escape(r['name'])}`]({rel_runs}/{r['name']}/)"]
+    return "| " + " | ".join(cells) + " |"
+
+
+README_BEGIN = "<!-- make report: begin -->"
+README_END = "<!-- make report: end -->"
+
+
+def update_case_readmes(geometries_dir, runs_dir, runs):
+    """Rewrites the block between README_BEGIN and README_END of each case README with the table
+    of that case's run folders, so the README's current numbers are the batch's. A README
+    without the markers, or a case without a run folder (a clean checkout before `make cases`),
+    is left as it is. Returns the READMEs rewritten."""
+    done = []
+    for case in sorted({r["case"] for r in runs}):
+        path = os.path.join(geometries_dir, case, "README.md")
+        try:
+            text = open(path).read()
+        except OSError:
+            continue
+        begin, end = text.find(README_BEGIN), text.find(README_END)
+        if begin < 0 or end < begin:
+            continue
+        rel_runs = os.path.relpath(runs_dir, os.path.dirname(path))
+        rows = [run_row(r, rel_runs, with_case=False) for r in runs if r["case"] == case]
+        block = [README_BEGIN,
+                 f"Written by `make report` from the run folders `{os.path.basename(runs_dir)}/"
+                 f"{case}-*` (one row per folder; `make cases` makes the runs listed in "
+                 "`validation.runs`); do not edit by hand.", "",
+                 "| " + RUN_COLUMNS + " |", "|" + "---|" * (RUN_COLUMNS.count("|") + 1),
+                 *rows, ""]
+        new = text[:begin] + "\n".join(block) + text[end:]
+        if new != text:
+            with open(path + ".tmp", "w") as f:
+                f.write(new)
+            os.replace(path + ".tmp", path)
+        done.append(path)
+    return done
+
+
 def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
     all_cases = sorted(d for d in os.listdir(geometries_dir)
                        if os.path.isfile(os.path.join(geometries_dir, d, "case.toml"))) \
@@ -383,19 +443,7 @@ def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
           "| case | dx [m] | end time [s] | fluid particles | steps | wall [s] | threads | "
           "particle-steps/s | PPE share | status | error metric | folder |",
           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in runs:
-        metrics = [f"{md_escape(m['label'])} = {fmt(m['value'])}{(' ' + m['unit']) if m['unit'] else ''}"
-                   for m in r["metrics"]] + [md_escape(n) for n in r["notes"]]
-        status = r["status"] if r["ok"] else f"**{r['status']}**"
-        share = r["ppe_solve_share"]
-        L.append("| " + " | ".join([
-            md_escape(r["case"]), fmt(r["dx"], 6), fmt(r["t_end"], 6),
-            fmt_int(r["fluid_particles"]), fmt_int(r["steps"]),
-            "—" if r["wall_seconds"] is None else f"{r['wall_seconds']:.1f}",
-            fmt(r["threads"]), fmt_int(r["particle_steps_per_second"]),
-            "—" if share is None else f"{100 * share:.0f} %", md_escape(status),
-            "<br>".join(metrics) if metrics else "no error metric",
-            f"[`{md_escape(r['name'])}`]({rel_runs}/{r['name']}/)"]) + " |")
+    L += [run_row(r, rel_runs) for r in runs]
     if not runs:
         L.append("| (no run folders) | | | | | | | | | | | |")
     not_run = [c for c in cases if c not in run_cases]
@@ -423,6 +471,7 @@ def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
     with open(md + ".tmp", "w") as f:
         f.write("\n".join(L))
     os.replace(md + ".tmp", md)
+    update_case_readmes(geometries_dir, runs_dir, runs)
     return md, runs
 
 

@@ -57,9 +57,19 @@ class ReportTest(unittest.TestCase):
                 json.dump(summary("basin", 500, 80, 1.0, 0.02), f)
             with open(os.path.join(runs, name, "solve.log"), "w") as f:
                 f.write(log)
-        for case in ("flume", "unrun_case"):
+        for case in ("flume", "unrun_case", "cavity"):
             os.makedirs(os.path.join(geo, case))
             open(os.path.join(geo, case, "case.toml"), "w").close()
+        # Case READMEs: a marked block is the batch's table; no markers or no runs: untouched.
+        cls.readme_text = {
+            "flume": "# flume\n\nintro\n<!-- make report: begin -->\nold numbers\n"
+                     "<!-- make report: end -->\n\nhistory 0.123\n",
+            "unrun_case": "# u\n<!-- make report: begin -->\nkept\n<!-- make report: end -->\n",
+            "cavity": "# cavity\nno markers here\n"}
+        for case, text in cls.readme_text.items():
+            with open(os.path.join(geo, case, "README.md"), "w") as f:
+                f.write(text)
+        cls.geo = geo
         cls.out = os.path.join(root, "reports")
         cls.cmd = [sys.executable, REPORT, "--runs", runs, "--geometries", geo, "--out", cls.out]
         subprocess.run(cls.cmd, check=True, capture_output=True)
@@ -117,6 +127,24 @@ class ReportTest(unittest.TestCase):
         with open(os.path.join(self.out, "plots", "basin.dat")) as f:  # basin-0.1's point alone
             points = [l.split() for l in f if l.strip() and not l.startswith("#")]
         self.assertEqual(points, [["31", "0.02", "0.1"]])
+
+    def readme(self, case):
+        with open(os.path.join(self.geo, case, "README.md")) as f:
+            return f.read()
+
+    def test_the_case_readme_block_is_the_batch_table(self):
+        text = self.readme("flume")
+        self.assertTrue(text.startswith("# flume\n\nintro\n<!-- make report: begin -->\n"))
+        self.assertTrue(text.endswith("<!-- make report: end -->\n\nhistory 0.123\n"))
+        self.assertNotIn("old numbers", text)
+        rows = [l for l in text.splitlines() if l.startswith("| 0.0")]
+        self.assertEqual(len(rows), 3)  # flume-0.02, -0.01 and the unsolved -0.005
+        self.assertIn("| 0.02 | 1 | 1 000 | 50 | 2.0 |", rows[0])
+        self.assertIn("(../../runs/flume-0.02-t1/)", rows[0])
+
+    def test_readmes_without_markers_or_runs_are_untouched(self):
+        self.assertEqual(self.readme("unrun_case"), self.readme_text["unrun_case"])
+        self.assertEqual(self.readme("cavity"), self.readme_text["cavity"])
 
     def test_machine_and_commit(self):
         self.assertRegex(self.md, r"\*\*Machine:\*\* .+, \d+ (cores|CPUs)")

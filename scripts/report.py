@@ -59,13 +59,14 @@ def read_toml(path):
         return None
 
 
-PART_START_RE = re.compile(r"\b(?:re)?start at t = .*?(?:, (?P<threads>\d+) threads)?$")
+PART_START_RE = re.compile(r"\b(?P<re>re)?start at t = .*?(?:, (?P<threads>\d+) threads)?$")
 PART_END_RE = re.compile(r"after (?P<steps>\d+) steps in this run \((?P<wall>[0-9.]+) s wall")
 
 
 def solve_log_parts(path):
-    """The solve processes solve.log records, in order: [{threads, steps, wall}], steps and wall
-    None for a part without its end line (killed, or still running)."""
+    """The solve processes of the run solve.log records, in order: [{threads, steps, wall}], steps
+    and wall None for a part without its end line (killed, or still running). A fresh start into
+    the same folder appends to the log: the run is what follows its last fresh start."""
     parts = []
     try:
         lines = open(path, errors="replace").read().splitlines()
@@ -73,6 +74,8 @@ def solve_log_parts(path):
         return parts
     for line in lines:
         if m := PART_START_RE.search(line):
+            if not m["re"]:
+                parts = []
             parts.append({"threads": int(m["threads"]) if m["threads"] else None,
                           "steps": None, "wall": None})
         elif (m := PART_END_RE.search(line)) and parts and parts[-1]["wall"] is None:

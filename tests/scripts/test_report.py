@@ -38,7 +38,10 @@ class ReportTest(unittest.TestCase):
         os.makedirs(os.path.join(runs, "flume-0.005-t1"))  # preprocessed at most: no summary
         # Runs continued from their checkpoint: run.h5 timed only the last part.
         for name, log in [
-                ("basin-0.1-t1",
+                ("basin-0.1-t1",  # after an older, failed run into the same folder
+                 "2025-12-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles, 1 threads\n"
+                 "2025-12-01T00:00:09Z failed: NaN at t = 0.1 s after 9 steps in this run "
+                 "(900.0 s wall, 1e3 particle-steps/s); wall corrections 0\n"
                  "2026-01-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles, 2 threads\n"
                  "2026-01-01T00:00:59Z interrupted at t = 0.5 s after 40 steps in this run "
                  "(30.0 s wall, 1e3 particle-steps/s); wall corrections 0\n"

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "operators/rewritten_buffer.hpp"
+
 namespace bfsph::solver {
 
 std::vector<WallSide> classify_walls(std::span<const double> xi, std::span<const double> zeta,
@@ -46,7 +48,7 @@ void wall_extrapolation(const operators::NeighbourList& nl, std::span<const std:
     out.shift[i] = stored - static_cast<std::int64_t>(nl.begin(i));
     stored += static_cast<std::int64_t>(nl.end(i) - nl.begin(i));
   }
-  out.weight.resize(static_cast<std::size_t>(stored));
+  operators::resize_for_overwrite(out.weight, static_cast<std::size_t>(stored));
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.has_fluid[i]) continue;

@@ -694,8 +694,9 @@ def memory_table(report: dict) -> list:
          "/timing/peak_rss_start_bytes and /timing/peak_raise_bytes: the solver reads the peak "
          "(getrusage) at the start and end of every timed phase). *Before the first step* holds "
          "the program, the libraries, the case and checkpoint data and the particle arrays; a "
-         "phase's share is the memory its first use allocated (neighbour lists, operator "
-         "weights, the PPE matrix, the solver's hierarchy) and kept or freed.\n"]
+         "phase's share is how far it raised the peak (neighbour lists, operator weights, the "
+         "PPE matrix, the solver's hierarchy): memory it reuses from buffers freed earlier, such "
+         "as the checkpoint's read buffers, is not charged to it.\n"]
     hdr = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
     L.append("| case | dx | all particles | before the first step | " + " | ".join(hdr) +
              " | peak | peak [MiB] |")

@@ -149,8 +149,8 @@ def read_run(folder):
                                 "parts in solve.log summed (steps redone after a restart count)")
         else:
             run["wall_seconds"] = run["particle_steps_per_second"] = None
-            run["notes"].append("restarted from a checkpoint after a part that ended without its "
-                                "summary line (killed): wall time of the whole run not known")
+            run["notes"].append("restarted from a checkpoint; a part has no summary line (killed, "
+                                "or still running): wall time of the whole run not known")
     run["ok"] = run["status"] == "completed"
     if run["t_end"] and run["last_time_s"] is not None \
             and run["last_time_s"] < run["t_end"] * (1 - 1e-9):

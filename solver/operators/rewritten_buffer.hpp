@@ -8,11 +8,11 @@
 namespace bfsph::operators {
 
 // Makes v hold n elements the caller will overwrite. Within the capacity this is v.resize(n).
-// Past it the old contents are dropped, not copied, and 1/8 headroom is reserved: a pair count
-// that creeps up over the first steps then reallocates once or twice instead of on every new
-// maximum (std::vector would copy 28 pairs per particle each time, holding two copies at the
-// peak; at 10⁶ particles the second step's neighbour build took 1.9 s instead of 0.35 s).
-// Returns true if it allocated.
+// Past it the old contents are dropped, not copied, and 1/8 headroom is reserved: the pair count
+// creeps up over the first steps, and std::vector's growth (an exact first allocation, then
+// doubling) copied every pair on the second step, holding two copies at the peak; at 10⁶
+// particles that step's neighbour build took 1.9 s instead of 0.35 s. Returns true if it
+// allocated.
 template <class T>
 bool resize_for_overwrite(std::vector<T>& v, std::size_t n) {
   if (n <= v.capacity()) {

@@ -126,7 +126,7 @@ class ReportTest(unittest.TestCase):
         _, _, _, particles, steps, wall, threads, rate, _, status, metric, _ = \
             self.row("basin-0.2-t1")
         self.assertEqual((particles, steps, wall, threads, rate), ("500", "80", "—", "2", "—"))
-        self.assertIn("ended without its summary line", metric)
+        self.assertIn("a part has no summary line", metric)
         with open(os.path.join(self.out, "plots", "basin.dat")) as f:  # basin-0.1's point alone
             points = [l.split() for l in f if l.strip() and not l.startswith("#")]
         self.assertEqual(points, [["31", "0.02", "0.1"]])

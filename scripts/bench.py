@@ -697,16 +697,15 @@ def memory_table(report: dict) -> list:
          "phase's share is how far it raised the peak (neighbour lists, operator weights, the "
          "PPE matrix, the solver's hierarchy): memory it reuses from buffers freed earlier, such "
          "as the checkpoint's read buffers, is not charged to it.\n"]
-    hdr = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
-    L.append("| case | dx | all particles | before the first step | " + " | ".join(hdr) +
+    L.append("| case | dx | all particles | before the first step | " + " | ".join(PHASES) +
              " | peak | peak [MiB] |")
-    L.append("|---|---|---|---|" + "---|" * len(hdr) + "---|---|")
+    L.append("|---|---|---|---|" + "---|" * len(PHASES) + "---|---|")
     for s, m in rows:
         n = s["particles"]["total"]
         raises = m["peak_raise_bytes"]
         peak = m["peak_rss_start_bytes"] + sum(raises.values())
         L.append(f"| {s['case']} | {fmt_dx(s['dx'])} | {n} | {m['peak_rss_start_bytes'] / n:.0f} | "
-                 + " | ".join(f"{raises.get(k, 0) / n:.0f}" for k in hdr)
+                 + " | ".join(f"{raises.get(k, 0) / n:.0f}" for k in PHASES)
                  + f" | {peak / n:.0f} | {peak / 2**20:.0f} |")
     L.append("")
     return L

@@ -137,10 +137,9 @@ def read_run(folder):
     # the parts solve.log records.
     parts = solve_log_parts(os.path.join(folder, "solve.log"))
     if len(parts) > 1:
-        ended = [p for p in parts if p["wall"] is not None]
         threads = sorted({p["threads"] for p in parts if p["threads"] is not None})
         run["threads"] = "/".join(map(str, threads)) if threads else None
-        if len(ended) == len(parts) and run["fluid_particles"]:
+        if all(p["wall"] is not None for p in parts) and run["fluid_particles"]:
             run["wall_seconds"] = sum(p["wall"] for p in parts)
             run["particle_steps_per_second"] = (run["fluid_particles"] *
                                                 sum(p["steps"] for p in parts) /
@@ -375,8 +374,7 @@ def update_case_readmes(geometries_dir, runs_dir, runs):
     """Rewrites the block between README_BEGIN and README_END of each case README with the table
     of that case's run folders, so the README's current numbers are the batch's. A README
     without the markers, or a case without a run folder (a clean checkout before `make cases`),
-    is left as it is. Returns the READMEs rewritten."""
-    done = []
+    is left as it is."""
     for case in sorted({r["case"] for r in runs}):
         path = os.path.join(geometries_dir, case, "README.md")
         try:
@@ -399,8 +397,6 @@ def update_case_readmes(geometries_dir, runs_dir, runs):
             with open(path + ".tmp", "w") as f:
                 f.write(new)
             os.replace(path + ".tmp", path)
-        done.append(path)
-    return done
 
 
 def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
@@ -443,9 +439,7 @@ def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
          f"({sum(r['ok'] for r in runs)} completed to their end time, "
          f"{sum(not r['ok'] for r in runs)} missing, failed or incomplete)", ""]
     L += ["## Runs", "",
-          "| case | dx [m] | end time [s] | fluid particles | steps | wall [s] | threads | "
-          "particle-steps/s | PPE share | status | error metric | folder |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| case | " + RUN_COLUMNS + " |", "|---|" + "---|" * (RUN_COLUMNS.count("|") + 1)]
     L += [run_row(r, rel_runs) for r in runs]
     if not runs:
         L.append("| (no run folders) | | | | | | | | | | | |")

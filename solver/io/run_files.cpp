@@ -207,15 +207,14 @@ void check_run_file(const fs::path& out_dir) {
 void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
   const auto path = run_file_path(out_dir);
   const auto& log = summary.log;
-  if (summary.phase_names.size() != summary.phase_seconds.size())
-    throw RunError(path.string() + ": " + std::to_string(summary.phase_names.size()) +
-                   " timing phase names but " + std::to_string(summary.phase_seconds.size()) +
-                   " times");
-  if (!summary.phase_peak_raise_bytes.empty() &&
-      summary.phase_peak_raise_bytes.size() != summary.phase_names.size())
-    throw RunError(path.string() + ": " + std::to_string(summary.phase_names.size()) +
-                   " timing phase names but " +
-                   std::to_string(summary.phase_peak_raise_bytes.size()) + " peak raises");
+  const auto require_per_phase = [&](std::size_t size, const char* what) {
+    if (size != summary.phase_names.size())
+      throw RunError(path.string() + ": " + std::to_string(summary.phase_names.size()) +
+                     " timing phase names but " + std::to_string(size) + " " + what);
+  };
+  require_per_phase(summary.phase_seconds.size(), "times");
+  if (!summary.phase_peak_raise_bytes.empty())
+    require_per_phase(summary.phase_peak_raise_bytes.size(), "peak raises");
   const auto n = log.step.size();
   if (log.time.size() != n || log.dt.size() != n || log.ppe_iterations.size() != n ||
       log.ppe_residual.size() != n)

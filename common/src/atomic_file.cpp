@@ -1,7 +1,10 @@
 #include "bfsph/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "bfsph/error.hpp"
@@ -17,12 +20,35 @@ std::filesystem::path temporary_path(const std::filesystem::path& target) {
   return target.parent_path() / name;
 }
 
+void sync_to_disk(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw RunError(path.string() + ": cannot open it to flush it to disk: " + std::strerror(errno));
+  const int rc = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  // A folder on a file system that cannot sync one (EINVAL) has nothing more to lose.
+  if (rc != 0 && !(error == EINVAL && std::filesystem::is_directory(path)))
+    throw RunError(path.string() + ": failed to write to disk (" + std::strerror(error) +
+                   "; disk full?)");
+}
+
+namespace {
+
+std::filesystem::path folder_of(const std::filesystem::path& target) {
+  return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+}
+
+}  // namespace
+
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write) {
   const auto tmp = temporary_path(target);
   try {
     write(tmp);
+    sync_to_disk(tmp);
     std::filesystem::rename(tmp, target);
+    sync_to_disk(folder_of(target));
   } catch (const RunError& e) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
@@ -68,6 +94,7 @@ void StagedOutputs::commit() {
     for (const auto& [target, write] : outputs_) {
       written.push_back(temporary_path(target));
       write(written.back());
+      sync_to_disk(written.back());
     }
   } catch (...) {
     clean();
@@ -75,6 +102,9 @@ void StagedOutputs::commit() {
   }
   for (std::size_t k = 0; k < outputs_.size(); ++k)
     std::filesystem::rename(written[k], outputs_[k].first);
+  for (std::size_t k = 0; k < outputs_.size(); ++k)
+    if (k == 0 || folder_of(outputs_[k].first) != folder_of(outputs_[k - 1].first))
+      sync_to_disk(folder_of(outputs_[k].first));
   outputs_.clear();
 }
 

@@ -1,4 +1,5 @@
 bfsph_add_test(test_common
+  test_atomic_file.cpp
   test_bottom_spline.cpp
   test_case_config.cpp
   test_h5_file.cpp)

@@ -1,5 +1,6 @@
 // Results are written under a temporary name in the same folder and renamed when complete, so a
-// reader (or a killed run) sees a file whole or not at all.
+// reader (or a killed run) sees a file whole or not at all; the data reach the disk before the
+// rename and the rename before return, so a power loss cannot leave a renamed empty file either.
 #pragma once
 
 #include <filesystem>
@@ -13,7 +14,11 @@ namespace bfsph {
 // Temporary sibling of `target` (same folder, so rename is atomic on POSIX file systems).
 std::filesystem::path temporary_path(const std::filesystem::path& target);
 
-// Calls write(tmp) and renames tmp to target; on any exception removes tmp and rethrows.
+// fsync of a file or folder; a RunError naming it when the disk refuses (full, I/O error).
+void sync_to_disk(const std::filesystem::path& path);
+
+// Calls write(tmp), syncs tmp, renames it to target and syncs the folder; on any exception
+// removes tmp and rethrows.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write);
 

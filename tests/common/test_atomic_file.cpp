@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "bfsph/atomic_file.hpp"
+#include "bfsph/error.hpp"
+#include "temp_dir.hpp"
+
+namespace bfsph {
+namespace {
+
+std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t files_in(const std::filesystem::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(WriteAtomically, LeavesTheFileWholeAndNoTemporary) {
+  testing::TempDir dir;
+  write_text_atomically(dir.path() / "a.txt", "first\n");
+  write_text_atomically(dir.path() / "a.txt", "second\n");
+  EXPECT_EQ(read_all(dir.path() / "a.txt"), "second\n");
+  EXPECT_EQ(files_in(dir.path()), 1u);
+}
+
+TEST(WriteAtomically, AFailedWriteKeepsTheOldFileAndNamesTheTarget) {
+  testing::TempDir dir;
+  const auto target = dir.path() / "run.h5";
+  write_text_atomically(target, "old");
+  try {
+    write_atomically(target, [](const std::filesystem::path& tmp) {
+      std::ofstream(tmp) << "half";
+      throw RunError(tmp.string() + ": failed to write HDF5 file (disk full?)");
+    });
+    FAIL() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()), target.string() + ": failed to write HDF5 file (disk full?)");
+  }
+  EXPECT_EQ(read_all(target), "old");
+  EXPECT_EQ(files_in(dir.path()), 1u);
+}
+
+TEST(StagedOutputs, OneFailingWriterLeavesNoneOfThem) {
+  testing::TempDir dir;
+  StagedOutputs out;
+  out.add(dir.path() / "a", [](const std::filesystem::path& tmp) { std::ofstream(tmp) << "a"; });
+  out.add(dir.path() / "b", [](const std::filesystem::path& tmp) {
+    std::ofstream(tmp) << "b";
+    throw RunError("b failed");
+  });
+  EXPECT_THROW(out.commit(), RunError);
+  EXPECT_EQ(files_in(dir.path()), 0u);
+}
+
+TEST(SyncToDisk, SyncsAFileAndItsFolder) {
+  testing::TempDir dir;
+  const auto f = dir.write("x.txt", "x");
+  EXPECT_NO_THROW(sync_to_disk(f));
+  EXPECT_NO_THROW(sync_to_disk(dir.path()));
+}
+
+TEST(SyncToDisk, ARefusalNamesTheFile) {
+  // /dev/null cannot be synchronised (EINVAL): the same path as a disk that refuses the data.
+  EXPECT_THROW(
+      {
+        try {
+          sync_to_disk("/dev/null");
+        } catch (const RunError& e) {
+          EXPECT_NE(std::string(e.what()).find("/dev/null: failed to write to disk"),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      RunError);
+  testing::TempDir dir;
+  EXPECT_THROW(sync_to_disk(dir.path() / "absent"), RunError);
+}
+
+}  // namespace
+}  // namespace bfsph

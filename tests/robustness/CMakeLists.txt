@@ -7,3 +7,8 @@ set_tests_properties(robustness.kill_loop PROPERTIES TIMEOUT 120)
 bfsph_add_test(test_robustness test_robustness_commands.cpp)
 target_link_libraries(test_robustness PRIVATE bfsph_solver_io bfsph_common)
 bfsph_runs_commands(test_robustness preprocess solve postprocess)
+
+add_test(NAME robustness.postprocess_while_running
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/postprocess_while_running.sh
+          $<TARGET_FILE_DIR:bfsph-solve> ${PROJECT_SOURCE_DIR}/geometries)
+set_tests_properties(robustness.postprocess_while_running PROPERTIES TIMEOUT 120)

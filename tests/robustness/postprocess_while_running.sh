@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Postprocessing a run that is still being written: bfsph-postprocess, run again and again next to
+# a live bfsph-solve, must work on the snapshots that exist at that moment (exit 0, a .pvd listing
+# only files that are there, a summary saying the run is not finished) and must not disturb the
+# solver, which completes as it would alone.
+#
+# usage: postprocess_while_running.sh BIN_DIR GEOMETRIES_DIR
+set -euo pipefail
+
+bin=$1
+geometries=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/bfsph-live-post.XXXXXX")
+solver=
+trap '[[ -n $solver ]] && kill "$solver" 2>/dev/null; rm -rf "$work"' EXIT
+fail() {
+  echo "postprocess_while_running: FAIL: $*" >&2
+  exit 1
+}
+py=/usr/bin/python3
+
+"$bin/bfsph-preprocess" "$geometries/dam_break_flat/case.toml" --set particles.dx=0.0073 \
+  --set time.end=0.3 --set time.output_interval=0.01 -o "$work/run" >"$work/preprocess.log" 2>&1 ||
+  fail "preprocess: $(cat "$work/preprocess.log")"
+
+"$bin/bfsph-solve" "$work/run" --threads 1 --quiet >"$work/solve.out" 2>&1 &
+solver=$!
+# The run exists for a reader once its first snapshot does.
+for _ in $(seq 200); do
+  [[ -f $work/run/snapshots/snap_000000.h5 ]] && break
+  sleep 0.05
+done
+
+# One pass: the summary's snapshot count, its status, and that the .pvd names that many files,
+# all present.
+check_outputs() {
+  $py - "$work/run" <<'PY'
+import json, os, sys
+import xml.etree.ElementTree as ET
+out = sys.argv[1]
+s = json.load(open(os.path.join(out, "summary.json")))
+sets = ET.parse(os.path.join(out, "particles.pvd")).getroot().findall(".//DataSet")
+missing = [d.get("file") for d in sets if not os.path.isfile(os.path.join(out, d.get("file")))]
+if len(sets) != s["snapshots"] or missing:
+    sys.exit(f"pvd lists {len(sets)} files, summary {s['snapshots']} snapshots, missing {missing}")
+print(s["snapshots"], s["status"].replace(" ", "_"))
+PY
+}
+
+passes=0 partial=0 previous=0
+while kill -0 "$solver" 2>/dev/null; do
+  "$bin/bfsph-postprocess" "$work/run" --no-plots >"$work/post.log" 2>&1 ||
+    fail "pass $((passes + 1)) next to the running solver: $(cat "$work/post.log")"
+  read -r count status <<<"$(check_outputs)" || fail "pass $((passes + 1)): outputs inconsistent"
+  ((count >= previous)) || fail "pass $((passes + 1)) saw $count snapshots after $previous"
+  previous=$count passes=$((passes + 1))
+  [[ $status != completed ]] && partial=$((partial + 1))
+done
+status=0
+wait "$solver" || status=$?
+solver=
+((status == 0)) || fail "the solver next to the postprocess exited with $status: $(tail -3 "$work/solve.out")"
+((partial >= 2)) || fail "only $partial passes saw the run unfinished (of $passes); the solve was too quick"
+
+# Afterwards, the whole run, with plots.
+"$bin/bfsph-postprocess" "$work/run" >"$work/post.log" 2>&1 || fail "final pass: $(cat "$work/post.log")"
+read -r count status <<<"$(check_outputs)" || fail "final pass: outputs inconsistent"
+[[ $status == completed && $count == 31 ]] || fail "final pass: $count snapshots, status $status"
+leftovers=$(find "$work/run" -name '.*.tmp*' | wc -l)
+((leftovers == 0)) || fail "$leftovers temporary files left: $(find "$work/run" -name '.*.tmp*')"
+echo "postprocess_while_running: PASS: $passes passes during the solve ($partial of an unfinished" \
+  "run, up to $previous snapshots), then 31 snapshots, completed"

@@ -12,3 +12,8 @@ add_test(NAME robustness.postprocess_while_running
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/postprocess_while_running.sh
           $<TARGET_FILE_DIR:bfsph-solve> ${PROJECT_SOURCE_DIR}/geometries)
 set_tests_properties(robustness.postprocess_while_running PROPERTIES TIMEOUT 120)
+
+add_test(NAME robustness.full_filesystem
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_filesystem.sh
+          $<TARGET_FILE_DIR:bfsph-solve> ${PROJECT_SOURCE_DIR}/geometries)
+set_tests_properties(robustness.full_filesystem PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)

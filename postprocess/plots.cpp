@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "bfsph/atomic_file.hpp"
@@ -37,6 +38,16 @@ std::string series_data(const Series& s, const std::string& header) {
   return out.str();
 }
 
+// A PNG ends with its IEND chunk (length 0, type, CRC).
+bool ends_like_a_png(const fs::path& file) {
+  static constexpr std::array<char, 8> iend{'I', 'E', 'N', 'D', '\xAE', '\x42', '\x60', '\x82'};
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in || in.tellg() < static_cast<std::streamoff>(iend.size())) return false;
+  in.seekg(-static_cast<std::streamoff>(iend.size()), std::ios::end);
+  std::array<char, 8> tail{};
+  return in.read(tail.data(), tail.size()) && tail == iend;
+}
+
 }  // namespace
 
 // The script's preamble: `outfile` may be set on the command line (we render to a temporary name).
@@ -64,6 +75,9 @@ void render(const fs::path& dir, const std::string& name) {
     const int status = pclose(pipe);
     if (status != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0)
       throw RunError((dir / (name + ".gp")).string() + ": gnuplot failed: " + output);
+    // gnuplot exits 0 when the disk takes only part of the picture.
+    if (!ends_like_a_png(tmp))
+      throw WriteError(png.string() + ": the picture is incomplete (disk full?)");
   });
 }
 

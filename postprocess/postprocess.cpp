@@ -262,11 +262,13 @@ bool make_plots(const Options& options, const Inputs& in, const History& h, cons
   const auto dir = options.out / "plots";
   fs::create_directories(dir);
   std::size_t made = 0;
-  // One failed plot (e.g. a gnuplot quirk) should not cost the others.
+  // One failed plot (e.g. a gnuplot quirk) should not cost the others; a full disk stops them all.
   const auto attempt = [&](const auto& plot) {
     try {
       plot();
       ++made;
+    } catch (const WriteError&) {
+      throw;
     } catch (const RunError& e) {
       warnings << "warning: " << e.what() << "\n";
     }

@@ -59,11 +59,13 @@ void write_bottom_vtp(const fs::path& vtp, std::span<const double> x, std::span<
   bed->SetLines(lines);
   write_atomically(vtp, [&](const fs::path& tmp) {
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(tmp.c_str());
     writer->SetInputData(bed);
     writer->SetDataModeToBinary();
     writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1) throw RunError(vtp.string() + ": cannot write VTK file (disk full?)");
+    writer->WriteToOutputStringOn();  // as the particles (write_particles_vtu): VTK 9.1 on a full
+                                      // disk
+    if (writer->Write() != 1) throw RunError(vtp.string() + ": VTK could not encode the bed");
+    write_file(tmp, writer->GetOutputString());
   });
 }
 

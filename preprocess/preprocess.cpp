@@ -161,7 +161,8 @@ void write_outputs(const PreprocessResult& r, const std::filesystem::path& out_d
   out.add(out_dir / "case.resolved.toml", [&](const std::filesystem::path& tmp) {
     std::ofstream f(tmp);
     f << r.data.resolved_toml;
-    if (!f.flush()) throw RunError(tmp.string() + ": write failed");
+    if (!f.flush())
+      throw WriteError((out_dir / "case.resolved.toml").string() + ": write failed (disk full?)");
   });
   out.add(out_dir / "bottom.csv", [&](const std::filesystem::path& tmp) {
     std::ofstream f(tmp);
@@ -170,7 +171,8 @@ void write_outputs(const PreprocessResult& r, const std::filesystem::path& out_d
     for (std::size_t k = 0; k < s.x.size(); ++k)
       f << s.x[k] << ',' << s.h_input[k] << ',' << s.h[k] << ',' << s.dh[k] << ',' << s.d2h[k]
         << '\n';
-    if (!f.flush()) throw RunError(tmp.string() + ": write failed");
+    if (!f.flush())
+      throw WriteError((out_dir / "bottom.csv").string() + ": write failed (disk full?)");
   });
   out.add(out_dir / "initial.vtu", [&](const std::filesystem::path& tmp) {
     const auto& pa = r.data.particles;

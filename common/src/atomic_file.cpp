@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <string_view>
 
 #include "bfsph/error.hpp"
 
@@ -29,14 +30,34 @@ void sync_to_disk(const std::filesystem::path& path) {
   ::close(fd);
   // A folder on a file system that cannot sync one (EINVAL) has nothing more to lose.
   if (rc != 0 && !(error == EINVAL && std::filesystem::is_directory(path)))
-    throw RunError(path.string() + ": failed to write to disk (" + std::strerror(error) +
-                   "; disk full?)");
+    throw WriteError(path.string() + ": failed to write to disk (" + std::strerror(error) +
+                     "; disk full?)");
+}
+
+void write_file(const std::filesystem::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.flush();
+  if (!out) throw WriteError(path.string() + ": write failed (disk full?)");
 }
 
 namespace {
 
 std::filesystem::path folder_of(const std::filesystem::path& target) {
   return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+}
+
+// The error as the user should read it: naming the file they know (a full disk reads
+// "OUT/checkpoint.h5: failed to write"), not the temporary that is gone now; same type.
+[[noreturn]] void rethrow_naming(const RunError& e, const std::filesystem::path& tmp,
+                                 const std::filesystem::path& target) {
+  std::string what = e.what();
+  const auto tmp_name = tmp.string(), target_name = target.string();
+  for (auto at = what.find(tmp_name); at != std::string::npos;
+       at = what.find(tmp_name, at + target_name.size()))
+    what.replace(at, tmp_name.size(), target_name);
+  if (dynamic_cast<const WriteError*>(&e)) throw WriteError(what);
+  throw RunError(what);
 }
 
 }  // namespace
@@ -52,14 +73,7 @@ void write_atomically(const std::filesystem::path& target,
   } catch (const RunError& e) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    // Name the file the user knows (a full disk reads "OUT/checkpoint.h5: failed to write"), not
-    // the temporary that is gone now.
-    std::string what = e.what();
-    const auto tmp_name = tmp.string(), target_name = target.string();
-    for (auto at = what.find(tmp_name); at != std::string::npos;
-         at = what.find(tmp_name, at + target_name.size()))
-      what.replace(at, tmp_name.size(), target_name);
-    throw RunError(what);
+    rethrow_naming(e, tmp, target);
   } catch (...) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
@@ -68,12 +82,7 @@ void write_atomically(const std::filesystem::path& target,
 }
 
 void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
-  write_atomically(target, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw RunError(target.string() + ": write failed (disk full?)");
-  });
+  write_atomically(target, [&](const std::filesystem::path& tmp) { write_file(tmp, text); });
 }
 
 }  // namespace bfsph
@@ -93,8 +102,12 @@ void StagedOutputs::commit() {
   try {
     for (const auto& [target, write] : outputs_) {
       written.push_back(temporary_path(target));
-      write(written.back());
-      sync_to_disk(written.back());
+      try {
+        write(written.back());
+        sync_to_disk(written.back());
+      } catch (const RunError& e) {
+        rethrow_naming(e, written.back(), target);
+      }
     }
   } catch (...) {
     clean();

@@ -64,7 +64,7 @@ void H5File::close() {
   const bool ok = H5Fflush(id_, H5F_SCOPE_LOCAL) >= 0;
   const bool closed = H5Fclose(id_) >= 0;
   id_ = -1;
-  if (!ok || !closed) throw RunError(path_.string() + ": failed to write HDF5 file (disk full?)");
+  if (!ok || !closed) throw WriteError(path_.string() + ": failed to write HDF5 file (disk full?)");
 }
 
 void H5File::write_raw(const std::string& name, hid_t mem_type, hid_t file_type, const void* data,
@@ -84,7 +84,7 @@ void H5File::write_raw(const std::string& name, hid_t mem_type, hid_t file_type,
              H5Dclose};
   if (set.id < 0) throw RunError(path_.string() + ": cannot create dataset " + name);
   if (n > 0 && H5Dwrite(set.id, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    throw RunError(path_.string() + ": cannot write dataset " + name + " (disk full?)");
+    throw WriteError(path_.string() + ": cannot write dataset " + name + " (disk full?)");
 }
 
 void H5File::write(const std::string& name, std::span<const double> data, Storage storage) {

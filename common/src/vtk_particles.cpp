@@ -10,6 +10,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include "bfsph/atomic_file.hpp"
 #include "bfsph/error.hpp"
 
 namespace bfsph {
@@ -60,11 +61,14 @@ void write_particles_vtu(const std::filesystem::path& path, const VtkParticleFie
   add_scalar<vtkTypeInt64Array>(grid, "id", f.id);
   add_scalar<vtkDoubleArray>(grid, "volume", f.volume);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(path.c_str());
   writer->SetInputData(grid);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw RunError(path.string() + ": cannot write VTK file (disk full?)");
+  // Built in memory and written by us: VTK 9.1's writer frees its position arrays twice when the
+  // disk fills under it (SIGSEGV in vtkXMLUnstructuredDataWriter::DeletePositionArrays).
+  writer->WriteToOutputStringOn();
+  if (writer->Write() != 1) throw RunError(path.string() + ": VTK could not encode the particles");
+  write_file(path, writer->GetOutputString());
 }
 
 }  // namespace bfsph

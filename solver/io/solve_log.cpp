@@ -13,7 +13,7 @@ SolveLog::SolveLog(const std::filesystem::path& out_dir) : path_(out_dir / "solv
 
 void SolveLog::line(const std::string& text) {
   out_ << utc_timestamp() << ' ' << text << '\n' << std::flush;
-  if (!out_) throw RunError(path_.string() + ": write failed (disk full?)");
+  if (!out_) throw WriteError(path_.string() + ": write failed (disk full?)");
 }
 
 }  // namespace bfsph::solver

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -13,6 +14,9 @@ namespace bfsph {
 
 // Temporary sibling of `target` (same folder, so rename is atomic on POSIX file systems).
 std::filesystem::path temporary_path(const std::filesystem::path& target);
+
+// Writes bytes to path (not atomically: for a temporary); a WriteError naming path on failure.
+void write_file(const std::filesystem::path& path, std::string_view bytes);
 
 // fsync of a file or folder; a RunError naming it when the disk refuses (full, I/O error).
 void sync_to_disk(const std::filesystem::path& path);

@@ -19,4 +19,11 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output the file system would not take (full disk, quota, I/O error): never a reason to go
+// on with the outputs that follow, unlike a failed picture.
+class WriteError : public RunError {
+ public:
+  using RunError::RunError;
+};
+
 }  // namespace bfsph

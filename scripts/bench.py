@@ -189,6 +189,14 @@ def method_of(size_result: dict) -> str:
     return METHOD if isinstance(first.get("process_seconds"), list) else "restart-N"
 
 
+def saved_repeats(result: dict) -> int:
+    """How many times a saved size result (each thread count's runs) or solver row was repeated;
+    1 for results saved before --repeat existed. Reused only when it equals this run's --repeat."""
+    if "runs" in result:
+        return min((m.get("repeats", 1) for m in result["runs"].values()), default=1)
+    return result.get("repeats", 1)
+
+
 def utc_now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M")
 
@@ -476,7 +484,8 @@ def solver_result(args, size: dict, solver: str, tol: float, nthreads: int,
     m = measure(args, base / f"case-{tag}", base / f"solver-{tag}", nthreads, n, base / "warmup")
     row = {"case": case, "dx": dx, "fluid": size["particles"]["fluid"],
            "total": size["particles"]["total"], "solver": solver, "tolerance": tol,
-           "threads": nthreads, "steps": n, "exit_code": m["exit_code"]}
+           "threads": nthreads, "steps": n, "exit_code": m["exit_code"],
+           "repeats": m.get("repeats", 1)}
     if m["exit_code"] != 0:
         row["error"] = m.get("error", "")
         return row
@@ -941,8 +950,8 @@ def main(argv=None) -> int:
         saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / "result.json"
         if args.reuse and saved.exists():
             r = json.loads(saved.read_text())
-            if (r["warmup_steps"], r["measured_steps"], r["threads_all"], method_of(r)) == (
-                    w, n, args.threads, METHOD):
+            if (r["warmup_steps"], r["measured_steps"], r["threads_all"], method_of(r),
+                    saved_repeats(r)) == (w, n, args.threads, METHOD, max(1, args.repeat)):
                 log(f"{case} dx = {fmt_dx(dx)}: reusing {rel(saved)}")
                 for k, v in stamp.items():
                     r.setdefault(k, v)
@@ -967,13 +976,15 @@ def main(argv=None) -> int:
             for tol in size_tolerances:
                 old = [r for r in previous.get("solver_comparison", [])
                        if r.get("method") == METHOD and (r["case"], round(r["dx"], 12), r["solver"], r["tolerance"], r["threads"],
-                           r["steps"]) == (case, round(dx, 12), solver, tol, args.threads,
-                                           solver_steps(solver, s["measured_steps"], amg_reuse))]
+                           r["steps"], saved_repeats(r)) == (case, round(dx, 12), solver, tol, args.threads,
+                                           solver_steps(solver, s["measured_steps"], amg_reuse),
+                                           max(1, args.repeat))]
                 saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / f"solver-{solver}-tol{tol:g}.json"
                 if args.reuse and saved.exists():
                     row = json.loads(saved.read_text())
-                    if (row["threads"], row["steps"]) != (
-                            args.threads, solver_steps(solver, s["measured_steps"], amg_reuse)):
+                    if (row["threads"], row["steps"], saved_repeats(row)) != (
+                            args.threads, solver_steps(solver, s["measured_steps"], amg_reuse),
+                            max(1, args.repeat)):
                         row = None
                     elif "reused" not in row:
                         log(f"  solver {solver}, tolerance {tol:g}: reusing {rel(saved)}")

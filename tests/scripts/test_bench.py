@@ -75,6 +75,15 @@ class Parsing(unittest.TestCase):
                           "Eigen::IncompleteLUT<double, int>::factorize<X>"])
         self.assertEqual((rows[2]["children"], rows[2]["self"]), (31.87, 24.87))
 
+    def test_saved_results_know_how_often_they_were_repeated(self):
+        size = {"runs": {"1": {"repeats": 2}, "2": {"repeats": 2}}}
+        self.assertEqual(bench.saved_repeats(size), 2)
+        size["runs"]["2"]["repeats"] = 1  # one thread count measured with --repeat 1
+        self.assertEqual(bench.saved_repeats(size), 1)
+        self.assertEqual(bench.saved_repeats({"runs": {"1": {}}}), 1)  # before --repeat
+        self.assertEqual(bench.saved_repeats({"solver": "umfpack", "repeats": 3}), 3)
+        self.assertEqual(bench.saved_repeats({"solver": "umfpack"}), 1)
+
     def test_reusing_variants_measure_whole_reuse_cycles(self):
         self.assertEqual(bench.solver_steps("bicgstab_ilu0", 3), 3)
         self.assertEqual(bench.solver_steps("bicgstab_amg+amg_reuse_steps=4", 2), 4)

@@ -616,6 +616,27 @@ TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {
   EXPECT_NE(r.output.find("the scheme is adding energy (pressure"), std::string::npos) << r.output;
 }
 
+TEST(SolveCommand, RunFileRecordsTheThreadsAndStepsOfItsOwnProcess) {
+  // The restart's rate in summary.json divides its own steps by its own wall time; its thread
+  // count must be its own too, not the first part's (here 2, then 1).
+  testing::TempDir dir;
+  auto sets = tiny_dam_break;
+  sets.push_back("ppe.solver=\"bicgstab_ilu0\"");  // no kept hierarchy: the checkpoint is at step 3
+  const auto out = rigged_case(dir, sets, [](CaseData&) {});
+  ASSERT_EQ(solve(out, "--quiet --threads 2 --max-steps 3").status, 0);
+  {
+    const auto run = H5File::open_read(run_file_path(out));
+    EXPECT_EQ(run.attribute_int("/", "process_threads"), 2);
+    EXPECT_EQ(run.attribute_int("/", "process_steps"), 3);
+  }
+  ASSERT_EQ(read_checkpoint(checkpoint_path(out)).step, 3);
+  ASSERT_EQ(solve(out, "--quiet --threads 1 --max-steps 5 --restart").status, 0);
+  const auto run = H5File::open_read(run_file_path(out));
+  EXPECT_EQ(run.attribute_int("/", "process_threads"), 1);
+  EXPECT_EQ(run.attribute_int("/", "steps"), 8);  // --max-steps counts this process's steps
+  EXPECT_EQ(run.attribute_int("/", "process_steps"), 5);
+}
+
 TEST(SolveCommand, ASplashFasterThanTheSpeedGuardIsNamed) {
   // Free fall from the top particle (0.288 m) is 2.38 m/s, so the default limit is 23.8 m/s; a
   // particle sent off at 40 m/s must stop the run by name even with the energy guard opened.

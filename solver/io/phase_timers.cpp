@@ -8,15 +8,15 @@
 namespace bfsph::solver {
 
 PhaseTimers::ScopedPhase::ScopedPhase(ScopedPhase&& other) noexcept
-    : timers_(other.timers_), phase_(other.phase_), outer_(other.outer_), start_(other.start_) {
+    : timers_(other.timers_), phase_(other.phase_), id_(other.id_), start_(other.start_) {
   other.timers_ = nullptr;
 }
 
 void PhaseTimers::ScopedPhase::stop() {
   if (!timers_) return;
   timers_->seconds_[phase_] += std::chrono::duration<double>(Clock::now() - start_).count();
-  timers_->note_peak(phase_);
-  timers_->open_ = outer_;
+  timers_->note_peak(timers_->innermost_open());
+  timers_->close(id_);
   timers_ = nullptr;
 }
 
@@ -28,10 +28,22 @@ std::size_t PhaseTimers::index(std::string_view phase) {
 
 PhaseTimers::ScopedPhase PhaseTimers::scope(std::string_view phase) {
   const auto k = index(phase);
-  note_peak(open_);  // a rise since the last check belongs to the scope it happened in
-  const auto outer = open_;
-  open_ = k;
-  return ScopedPhase(this, k, outer);
+  note_peak(innermost_open());  // a rise since the last check belongs to the scope it happened in
+  if (depth_ == open_.size()) open_.resize(2 * depth_);
+  open_[depth_++] = {++next_id_, k};
+  return ScopedPhase(this, k, next_id_);
+}
+
+std::size_t PhaseTimers::innermost_open() const {
+  return depth_ > 0 ? open_[depth_ - 1].second : phase_names.size() - 1;
+}
+
+void PhaseTimers::close(std::uint64_t id) {
+  const auto end = open_.begin() + static_cast<std::ptrdiff_t>(depth_);
+  const auto at = std::find_if(open_.begin(), end, [id](const auto& e) { return e.first == id; });
+  if (at == end) return;
+  std::rotate(at, at + 1, end);
+  --depth_;
 }
 
 void PhaseTimers::track_peak(std::int64_t (*peak)()) {

@@ -14,6 +14,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace bfsph::solver {
@@ -25,7 +26,8 @@ class PhaseTimers {
       "neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"};
 
   // Adds the time from construction to stop() or destruction to its phase. Phases do not nest:
-  // an inner scope's time is counted in both phases (a peak raise only in the inner one).
+  // an inner scope's time is counted in both phases (a peak raise only in the innermost open
+  // one, whatever order the scopes stop in).
   class ScopedPhase {
    public:
     ScopedPhase(ScopedPhase&& other) noexcept;
@@ -37,10 +39,11 @@ class PhaseTimers {
 
    private:
     friend class PhaseTimers;
-    ScopedPhase(PhaseTimers* timers, std::size_t phase, std::size_t outer)
-        : timers_(timers), phase_(phase), outer_(outer), start_(Clock::now()) {}
+    ScopedPhase(PhaseTimers* timers, std::size_t phase, std::uint64_t id)
+        : timers_(timers), phase_(phase), id_(id), start_(Clock::now()) {}
     PhaseTimers* timers_;
-    std::size_t phase_, outer_;  // outer_: the phase open when this one started
+    std::size_t phase_;
+    std::uint64_t id_;  // its entry among the timers' open scopes
     Clock::time_point start_;
   };
 
@@ -65,10 +68,16 @@ class PhaseTimers {
  private:
   static std::size_t index(std::string_view phase);
   void note_peak(std::size_t phase);
+  std::size_t innermost_open() const;  // the phase of the last scope still open, else "other"
+  void close(std::uint64_t id);
   std::array<double, phase_names.size()> seconds_{};
   std::int64_t (*peak_)() = nullptr;
   std::int64_t peak_at_start_ = 0, last_peak_ = 0;
-  std::size_t open_ = phase_names.size() - 1;  // the innermost open scope's phase, else "other"
+  // The open scopes (id, phase), oldest first; scopes of the solver nest at most 2 deep.
+  std::vector<std::pair<std::uint64_t, std::size_t>> open_ =
+      std::vector<std::pair<std::uint64_t, std::size_t>>(8);
+  std::size_t depth_ = 0;
+  std::uint64_t next_id_ = 0;
   std::array<std::int64_t, phase_names.size()> peak_raises_{};
 };
 

@@ -102,6 +102,29 @@ TEST(PhaseTimers, PeakRaisesGoToThePhaseThatCausedThem) {
   EXPECT_NE(os.str().find("peak raise [MiB]"), std::string::npos) << os.str();
 }
 
+TEST(PhaseTimers, ScopesStoppedOutOfOrderLeaveTheRightPhaseOpen) {
+  fake_peak_bytes = 0;
+  PhaseTimers timers;
+  timers.track_peak(fake_peak);
+  auto outer = timers.scope("operators");
+  auto inner = timers.scope("ppe_solve");
+  outer.stop();  // before the inner one: ppe_solve is still open
+  fake_peak_bytes += 5;
+  inner.stop();
+  fake_peak_bytes += 3;  // nothing open any more
+  { auto t = timers.scope("shifting"); }
+  const auto raises = timers.peak_raises();
+  EXPECT_EQ(raises[3], 5);  // ppe_solve
+  EXPECT_EQ(raises[6], 3);  // other, not operators (already stopped)
+  EXPECT_EQ(raises[1], 0);
+  // Deeper than the room kept for open scopes.
+  std::vector<ScopedPhase> deep;
+  for (int k = 0; k < 20; ++k) deep.push_back(timers.scope("output"));
+  fake_peak_bytes += 2;
+  deep.clear();
+  EXPECT_EQ(timers.peak_raises()[5], 2);
+}
+
 TEST(PhaseTimers, NoPeakColumnUnlessTracked) {
   PhaseTimers timers;
   { auto t = timers.scope("operators"); }

@@ -33,15 +33,18 @@ newer() {  # newer TARGET SOURCES...: true if TARGET is missing or older than an
 if newer "$out/case.h5" "$case_dir" "$bin/bfsph-preprocess"; then
   "$bin/bfsph-preprocess" "$case_dir/case.toml" "${sets[@]}" -o "$out"
 fi
-status=$(/usr/bin/python3 -c "import h5py, sys; s = h5py.File(sys.argv[1]).attrs['status']; print(s.decode() if isinstance(s, bytes) else s)" "$out/run.h5" 2>/dev/null || true)
+# The run's status; "killed" for a run.h5 without one (the solver writes it at the end: a run
+# killed with SIGKILL, or by a machine that went down).
+status=$(/usr/bin/python3 -c "import h5py, sys; s = h5py.File(sys.argv[1]).attrs.get('status', 'killed'); print(s.decode() if isinstance(s, bytes) else s)" "$out/run.h5" 2>/dev/null || true)
 # A finished run (completed, or failed: the same inputs fail the same way) is kept; an interrupted
-# one (SIGTERM, --max-steps) continues from its checkpoint; anything else is solved afresh.
+# or killed one (SIGTERM, --max-steps, SIGKILL) continues from its checkpoint; anything else is
+# solved afresh.
 stale=false
 newer "$out/run.h5" "$out/case.h5" "$bin/bfsph-solve" && stale=true
 solve=("$bin/bfsph-solve" "$out")
 case "$status" in
   completed | failed*) $stale || solve=() ;;
-  interrupted | "stopped after --max-steps")
+  interrupted | "stopped after --max-steps" | killed)
     if ! $stale && [ -f "$out/checkpoint.h5" ]; then solve+=(--restart); else stale=true; fi ;;
   *) stale=true ;;
 esac

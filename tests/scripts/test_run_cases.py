@@ -3,7 +3,7 @@
 through the real three stages, a tag carries its --set settings into its own folder, a case
 without the file runs once at its own dx, a second pass redoes nothing, and a bad line names the
 file and line. Usage: test_run_cases.py BIN_DIR (holding bfsph-preprocess, -solve, -postprocess)"""
-import os, shutil, subprocess, sys, tempfile, unittest
+import os, shutil, subprocess, sys, tempfile, time, unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
@@ -76,6 +76,36 @@ class RunCasesTest(unittest.TestCase):
             log = f.read()
         self.assertIn("restart at t = ", log)
         self.assertIn("completed at t = 0.02", log)
+
+    def test_a_killed_run_continues_from_its_checkpoint(self):
+        out = os.path.join(self.dir, "runs", "still_water_bump-0.02-t0.05")
+        pre = subprocess.run([os.path.join(BIN, "bfsph-preprocess"),
+                              "geometries/still_water_bump/case.toml", "-o", out,
+                              "--set", "particles.dx=0.02", "--set", "time.end=0.05",
+                              "--set", "time.checkpoint_interval=0"],
+                             cwd=self.dir, capture_output=True, text=True)
+        self.assertEqual(pre.returncode, 0, pre.stderr)
+        # SIGKILL mid-run: run.h5 has no status, the last checkpoint is whole.
+        solve = subprocess.Popen([os.path.join(BIN, "bfsph-solve"), out, "--quiet",
+                                  "--threads", "1"], cwd=self.dir, stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL)
+        checkpoint = os.path.join(out, "checkpoint.h5")
+        for _ in range(400):
+            if os.path.exists(checkpoint) or solve.poll() is not None:
+                break
+            time.sleep(0.01)
+        solve.kill()
+        solve.wait()
+        if solve.returncode == 0:
+            self.skipTest("the solve finished before it could be killed")
+        self.assertTrue(os.path.exists(checkpoint))
+        again = self.run_cases("0.05", "still_water_bump")
+        self.assertEqual(again.returncode, 0, again.stderr)
+        with open(os.path.join(out, "solve.log")) as f:
+            log = f.read()
+        self.assertIn("restart at t = ", log)
+        self.assertEqual(log.count("Z start at t = "), 1, log)  # not solved afresh
+        self.assertIn("completed at t = 0.05", log)
 
     def test_override_and_a_case_without_a_list(self):
         r = self.run_cases("0.01", "still_water_bump")

@@ -10,13 +10,6 @@
 namespace bfsph {
 namespace {
 
-std::string read_all(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t files_in(const std::filesystem::path& dir) {
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
@@ -27,7 +20,7 @@ TEST(WriteAtomically, LeavesTheFileWholeAndNoTemporary) {
   testing::TempDir dir;
   write_text_atomically(dir.path() / "a.txt", "first\n");
   write_text_atomically(dir.path() / "a.txt", "second\n");
-  EXPECT_EQ(read_all(dir.path() / "a.txt"), "second\n");
+  EXPECT_EQ(testing::read_file_bytes(dir.path() / "a.txt"), "second\n");
   EXPECT_EQ(files_in(dir.path()), 1u);
 }
 
@@ -44,7 +37,7 @@ TEST(WriteAtomically, AFailedWriteKeepsTheOldFileAndNamesTheTarget) {
   } catch (const RunError& e) {
     EXPECT_EQ(std::string(e.what()), target.string() + ": failed to write HDF5 file (disk full?)");
   }
-  EXPECT_EQ(read_all(target), "old");
+  EXPECT_EQ(testing::read_file_bytes(target), "old");
   EXPECT_EQ(files_in(dir.path()), 1u);
 }
 

@@ -29,13 +29,6 @@ using CommandResult = testing::CommandRun;
 using testing::quoted;
 const auto run = testing::run_command;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 constexpr double level = 0.3, dx = 0.02;
 const std::vector<std::pair<std::string, double>> gauges = {{"G_flat", 0.4}, {"G_crest", 1.0}};
 
@@ -71,7 +64,7 @@ void check_vtk(const fs::path& out) {
   const auto snapshots = solver::list_snapshots(out);
   ASSERT_EQ(snapshots.size(), 3u);
   const auto bed = read_case_file(out / "case.h5").bottom;
-  const auto pvd = read_text(out / "particles.pvd");
+  const auto pvd = testing::read_file_bytes(out / "particles.pvd");
   for (const auto& snap : snapshots) {
     const auto s = solver::read_snapshot(snap);
     const auto number = snap.stem().string().substr(5);
@@ -132,7 +125,7 @@ void check_gauges(const fs::path& out) {
 }
 
 void check_summary(const fs::path& out) {
-  const auto json = read_text(out / "summary.json");
+  const auto json = testing::read_file_bytes(out / "summary.json");
   for (const char* key : {"\"fluid_particles\"", "\"steps\"", "\"wall_seconds\"",
                           "\"particle_steps_per_second\"", "\"ppe_solve_share\"",
                           "\"volume_drift\"", "\"relative_change\": 0", "\"status\": \"completed\"",
@@ -155,9 +148,11 @@ void check_plots(const fs::path& out) {
                                     "particles_000002"};
   EXPECT_FALSE(fs::exists(plots / "particles_000000.png")) << "no [[plot]] asked for t = 0";
   for (const auto& name : names) {
-    const auto png = read_text(plots / (name + ".png"));
+    const auto png = testing::read_file_bytes(plots / (name + ".png"));
     ASSERT_GT(png.size(), 1000u) << name;
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+    // Whole: the trailer the postprocess checks before renaming a picture into place.
+    EXPECT_EQ(png.substr(png.size() - 8), std::string("IEND\xae\x42\x60\x82", 8)) << name;
     EXPECT_TRUE(fs::exists(plots / (name + ".gp"))) << name;
     EXPECT_TRUE(fs::exists(plots / (name + ".dat"))) << name;
   }
@@ -214,7 +209,7 @@ TEST(PostprocessCommand, TruncatedCaseFileFailsAndWritesNothing) {
   const auto made = make_run(dir, good, false);
   ASSERT_EQ(made.status, 0) << made.output;
   fs::create_directories(bad / "snapshots");
-  const auto full = read_text(good / "case.h5");
+  const auto full = testing::read_file_bytes(good / "case.h5");
   std::ofstream(bad / "case.h5", std::ios::binary) << full.substr(0, full.size() / 2);
   const auto before = listing(bad);
   const auto r = run(std::string(BFSPH_POSTPROCESS) + " " + quoted(bad));

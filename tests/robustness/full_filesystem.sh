@@ -20,18 +20,11 @@ skip() {
 command -v unshare >/dev/null || skip "no unshare"
 unshare -m true 2>/dev/null || skip "no private mount namespace here"
 
-work=$(mktemp -d "${TMPDIR:-/tmp}/bfsph-full-fs.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-fail() {
-  echo "full_filesystem: FAIL: $*" >&2
-  exit 1
-}
+source "$here/common.sh" full_filesystem
 
 # 11 snapshots of ~46 kB, a 133 kB checkpoint after every step (two copies while it is replaced):
 # 700 kB holds the case, run.h5 and the first few snapshots, not the run.
-"$bin/bfsph-preprocess" "$geometries/dam_break_flat/case.toml" --set particles.dx=0.0073 \
-  --set time.end=0.1 --set time.output_interval=0.01 --set time.checkpoint_interval=0 \
-  -o "$work/ref" >"$work/preprocess.log" 2>&1 || fail "preprocess: $(cat "$work/preprocess.log")"
+dam_break "$work/ref" 0.1 --set time.checkpoint_interval=0
 "$bin/bfsph-solve" "$work/ref" --threads 1 --quiet >"$work/ref.log" 2>&1 ||
   fail "reference run: $(cat "$work/ref.log")"
 mkdir "$work/full"

@@ -14,18 +14,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 check="/usr/bin/python3 $here/h5_check.py"
 seed=${KILL_LOOP_SEED:-$$}
 RANDOM=$seed
-work=$(mktemp -d "${TMPDIR:-/tmp}/bfsph-kill-loop.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-fail() {
-  echo "kill_loop: FAIL (seed $seed): $*" >&2
-  exit 1
-}
+fail_context="seed $seed"
+source "$here/common.sh" kill_loop
 
 # A short dam break, coarse; a checkpoint after every step (checkpoint_interval is wall-clock
 # seconds, 0 = always), so kills land before, during and after checkpoint and snapshot writes.
-"$bin/bfsph-preprocess" "$geometries/dam_break_flat/case.toml" --set particles.dx=0.0073 \
-  --set time.end=0.06 --set time.output_interval=0.01 --set time.checkpoint_interval=0 \
-  -o "$work/ref" >"$work/preprocess.log" 2>&1 || fail "preprocess: $(cat "$work/preprocess.log")"
+dam_break "$work/ref" 0.06 --set time.checkpoint_interval=0
 cp -r "$work/ref" "$work/run"
 
 start_ns=$(date +%s%N)

@@ -9,18 +9,12 @@ set -euo pipefail
 
 bin=$1
 geometries=$2
-work=$(mktemp -d "${TMPDIR:-/tmp}/bfsph-live-post.XXXXXX")
+source "$(dirname "$0")/common.sh" postprocess_while_running
 solver=
 trap '[[ -n $solver ]] && kill "$solver" 2>/dev/null; rm -rf "$work"' EXIT
-fail() {
-  echo "postprocess_while_running: FAIL: $*" >&2
-  exit 1
-}
 py=/usr/bin/python3
 
-"$bin/bfsph-preprocess" "$geometries/dam_break_flat/case.toml" --set particles.dx=0.0073 \
-  --set time.end=0.3 --set time.output_interval=0.01 -o "$work/run" >"$work/preprocess.log" 2>&1 ||
-  fail "preprocess: $(cat "$work/preprocess.log")"
+dam_break "$work/run" 0.3
 
 "$bin/bfsph-solve" "$work/run" --threads 1 --quiet >"$work/solve.out" 2>&1 &
 solver=$!

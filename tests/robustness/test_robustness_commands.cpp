@@ -31,18 +31,12 @@ using testing::run_command;
 
 const std::string solve_bin = BFSPH_SOLVE, post_bin = BFSPH_POSTPROCESS;
 
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Every regular file under `dir` with its bytes: "left exactly as it was" is equality of this.
 std::map<std::string, std::string> contents(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_bytes(e.path());
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), dir).string()] = testing::read_file_bytes(e.path());
   return files;
 }
 
@@ -293,7 +287,7 @@ TEST(FullDisk, RestartOnAFullDiskKeepsEveryEarlierFileAndCanBeRepeated) {
   for (const auto& name :
        {std::string("checkpoint.h5"), std::string("case.h5"),
         std::string("snapshots/snap_000000.h5"), std::string("snapshots/snap_000001.h5")})
-    EXPECT_TRUE(read_bytes(out / name) == before.at(name)) << name << " changed";
+    EXPECT_TRUE(testing::read_file_bytes(out / name) == before.at(name)) << name << " changed";
   for (const auto& p : list_snapshots(out)) EXPECT_NO_THROW(read_snapshot(p)) << p;
   expect_no_temporary_files(out);
 
@@ -306,7 +300,7 @@ TEST(FullDisk, RestartOnAFullDiskKeepsEveryEarlierFileAndCanBeRepeated) {
 // ---- 3. postprocessing a run that stopped early or is still running ---------------------------
 
 std::string summary_text(const fs::path& out) {
-  return read_bytes(out / "summary.json");
+  return testing::read_file_bytes(out / "summary.json");
 }
 
 TEST(PartialRun, PostprocessingARunStoppedByMaxStepsUsesItsSnapshots) {

@@ -9,26 +9,20 @@
 namespace bfsph::solver {
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(SolveLog, AppendsFlushedLinesAcrossReopens) {
   testing::TempDir dir;
   {
     SolveLog log(dir.path() / "out");
     log.line("first");
     // Flushed at once: visible before the log is closed.
-    EXPECT_NE(read(dir.path() / "out" / "solve.log").find("first\n"), std::string::npos);
+    EXPECT_NE(testing::read_file_bytes(dir.path() / "out" / "solve.log").find("first\n"),
+              std::string::npos);
   }
   {
     SolveLog log(dir.path() / "out");
     log.line("second");
   }
-  const auto text = read(dir.path() / "out" / "solve.log");
+  const auto text = testing::read_file_bytes(dir.path() / "out" / "solve.log");
   EXPECT_LT(text.find("first\n"), text.find("second\n")) << text;
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2) << text;
   EXPECT_EQ(text.find('Z'), 19u) << text;  // each line starts with a UTC timestamp

@@ -109,10 +109,7 @@ TEST(CavityCommand, TurnsClockwiseAndDragsTheTopLayerWithTheLid) {
   // The postprocessor scores the centrelines against Ghia's Re = 100 columns and plots them.
   std::string log;
   ASSERT_EQ(run_command(std::string(BFSPH_POSTPROCESS) + " '" + out.string() + "'", log), 0) << log;
-  std::ifstream in(out / "summary.json");
-  std::stringstream json;
-  json << in.rdbuf();
-  const auto text = json.str();
+  const auto text = testing::read_file_bytes(out / "summary.json");
   ASSERT_NE(text.find("\"cavity\": {"), std::string::npos) << text;
   EXPECT_NEAR(json_number(text, "re"), 100.0, 1e-9);
   EXPECT_NEAR(json_number(text, "resolution"), 16.0, 1e-9);

@@ -73,9 +73,9 @@ void render(const fs::path& dir, const std::string& name) {
     std::array<char, 512> buf{};
     while (fgets(buf.data(), buf.size(), pipe)) output += buf.data();
     const int status = pclose(pipe);
-    if (status != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0)
+    if (status != 0 || !fs::exists(tmp))
       throw RunError((dir / (name + ".gp")).string() + ": gnuplot failed: " + output);
-    // gnuplot exits 0 when the disk takes only part of the picture.
+    // gnuplot exits 0, silent, when the disk takes only part of the picture or none of it.
     if (!ends_like_a_png(tmp))
       throw WriteError(png.string() + ": the picture is incomplete (disk full?)");
   });

@@ -190,8 +190,10 @@ def method_of(size_result: dict) -> str:
 
 
 def saved_repeats(result: dict) -> int:
-    """How many times a saved size result (each thread count's runs) or solver row was repeated;
-    1 for results saved before --repeat existed. Reused only when it equals this run's --repeat."""
+    """How many times a saved size result (each thread count's runs) or solver row was repeated,
+    as recorded with it; 1 when it records none (sizes saved before --repeat existed, solver rows
+    saved before they recorded it, failed rows), so those are measured again under --repeat > 1.
+    Reused only when it equals this run's --repeat."""
     if "runs" in result:
         return min((m.get("repeats", 1) for m in result["runs"].values()), default=1)
     return result.get("repeats", 1)

@@ -24,7 +24,8 @@ std::filesystem::path temporary_path(const std::filesystem::path& target) {
 void sync_to_disk(const std::filesystem::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0)
-    throw RunError(path.string() + ": cannot open it to flush it to disk: " + std::strerror(errno));
+    throw WriteError(path.string() +
+                     ": cannot open it to flush it to disk: " + std::strerror(errno));
   const int rc = ::fsync(fd);
   const int error = errno;
   ::close(fd);
@@ -45,6 +46,25 @@ namespace {
 
 std::filesystem::path folder_of(const std::filesystem::path& target) {
   return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+}
+
+// After the rename the file is whole and in place; a folder that cannot be flushed only means its
+// new entry may not survive a power loss, but that is an I/O error the user must hear of.
+void sync_folder_of(const std::filesystem::path& target) {
+  try {
+    sync_to_disk(folder_of(target));
+  } catch (const WriteError& e) {
+    throw WriteError(target.string() + ": written, but its folder could not be flushed to disk (" +
+                     e.what() + ")");
+  }
+}
+
+void rename_into_place(const std::filesystem::path& tmp, const std::filesystem::path& target) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec)
+    throw WriteError(target.string() +
+                     ": cannot rename the finished file into place: " + ec.message());
 }
 
 // The error as the user should read it: naming the file they know (a full disk reads
@@ -68,8 +88,7 @@ void write_atomically(const std::filesystem::path& target,
   try {
     write(tmp);
     sync_to_disk(tmp);
-    std::filesystem::rename(tmp, target);
-    sync_to_disk(folder_of(target));
+    rename_into_place(tmp, target);
   } catch (const RunError& e) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
@@ -79,6 +98,7 @@ void write_atomically(const std::filesystem::path& target,
     std::filesystem::remove(tmp, ec);
     throw;
   }
+  sync_folder_of(target);
 }
 
 void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
@@ -113,11 +133,19 @@ void StagedOutputs::commit() {
     clean();
     throw;
   }
-  for (std::size_t k = 0; k < outputs_.size(); ++k)
-    std::filesystem::rename(written[k], outputs_[k].first);
+  for (std::size_t k = 0; k < outputs_.size(); ++k) {
+    try {
+      rename_into_place(written[k], outputs_[k].first);
+    } catch (...) {
+      // The ones renamed so far stay (no rename can be taken back atomically); the rest go.
+      written.erase(written.begin(), written.begin() + static_cast<std::ptrdiff_t>(k));
+      clean();
+      throw;
+    }
+  }
   for (std::size_t k = 0; k < outputs_.size(); ++k)
     if (k == 0 || folder_of(outputs_[k].first) != folder_of(outputs_[k - 1].first))
-      sync_to_disk(folder_of(outputs_[k].first));
+      sync_folder_of(outputs_[k].first);
   outputs_.clear();
 }
 

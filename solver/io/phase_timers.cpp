@@ -29,7 +29,7 @@ std::size_t PhaseTimers::index(std::string_view phase) {
 PhaseTimers::ScopedPhase PhaseTimers::scope(std::string_view phase) {
   const auto k = index(phase);
   note_peak(innermost_open());  // a rise since the last check belongs to the scope it happened in
-  if (depth_ == open_.size()) open_.resize(2 * depth_);
+  if (depth_ == open_.size()) open_.resize(std::max<std::size_t>(8, 2 * depth_));
   open_[depth_++] = {++next_id_, k};
   return ScopedPhase(this, k, next_id_);
 }

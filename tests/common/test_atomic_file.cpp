@@ -31,10 +31,10 @@ TEST(WriteAtomically, AFailedWriteKeepsTheOldFileAndNamesTheTarget) {
   try {
     write_atomically(target, [](const std::filesystem::path& tmp) {
       std::ofstream(tmp) << "half";
-      throw RunError(tmp.string() + ": failed to write HDF5 file (disk full?)");
+      throw WriteError(tmp.string() + ": failed to write HDF5 file (disk full?)");
     });
     FAIL() << "no error";
-  } catch (const RunError& e) {
+  } catch (const WriteError& e) {  // still a WriteError: the postprocess stops on it
     EXPECT_EQ(std::string(e.what()), target.string() + ": failed to write HDF5 file (disk full?)");
   }
   EXPECT_EQ(testing::read_file_bytes(target), "old");
@@ -47,9 +47,14 @@ TEST(StagedOutputs, OneFailingWriterLeavesNoneOfThem) {
   out.add(dir.path() / "a", [](const std::filesystem::path& tmp) { std::ofstream(tmp) << "a"; });
   out.add(dir.path() / "b", [](const std::filesystem::path& tmp) {
     std::ofstream(tmp) << "b";
-    throw RunError("b failed");
+    throw WriteError(tmp.string() + ": write failed (disk full?)");
   });
-  EXPECT_THROW(out.commit(), RunError);
+  try {
+    out.commit();
+    FAIL() << "no error";
+  } catch (const WriteError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir.path() / "b").string() + ": write failed (disk full?)");
+  }
   EXPECT_EQ(files_in(dir.path()), 0u);
 }
 
@@ -66,16 +71,16 @@ TEST(SyncToDisk, ARefusalNamesTheFile) {
       {
         try {
           sync_to_disk("/dev/null");
-        } catch (const RunError& e) {
+        } catch (const WriteError& e) {
           EXPECT_NE(std::string(e.what()).find("/dev/null: failed to write to disk"),
                     std::string::npos)
               << e.what();
           throw;
         }
       },
-      RunError);
+      WriteError);
   testing::TempDir dir;
-  EXPECT_THROW(sync_to_disk(dir.path() / "absent"), RunError);
+  EXPECT_THROW(sync_to_disk(dir.path() / "absent"), WriteError);
 }
 
 }  // namespace

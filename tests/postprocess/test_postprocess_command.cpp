@@ -196,6 +196,37 @@ TEST(PostprocessCommand, ReadsBackEveryOutputOfAStillWaterRun) {
   EXPECT_NE(second.output.find("0 .vtu written, 3 up to date"), std::string::npos) << second.output;
 }
 
+TEST(PostprocessCommand, APictureTheDiskTookOnlyPartOfStopsThePostprocess) {
+  // gnuplot on a full disk exits 0 and says nothing; its PNG ends early. Stand in for it with a
+  // gnuplot that writes only a PNG's signature: the postprocess must stop with one error naming
+  // the picture (exit 2) and never rename the cut picture into place.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto made = make_run(dir, out, true);
+  ASSERT_EQ(made.status, 0) << made.output;
+  const auto fake = dir.write("bin/gnuplot",
+                              "#!/bin/sh\n"
+                              "f=$(printf '%s' \"$2\" | sed \"s/^outfile='\\(.*\\)'$/\\1/\")\n"
+                              "printf '\\211PNG\\r\\n\\032\\n' > \"$f\"\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const auto r = run("PATH=" + quoted(fake.parent_path()) + ":\"$PATH\" " +
+                     std::string(BFSPH_POSTPROCESS) + " " + quoted(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("error: " + (out / "plots").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(".png: the picture is incomplete (disk full?)"), std::string::npos)
+      << r.output;
+  std::size_t errors = 0;
+  for (auto at = r.output.find("error:"); at != std::string::npos;
+       at = r.output.find("error:", at + 1))
+    ++errors;
+  EXPECT_EQ(errors, 1u) << r.output;
+  EXPECT_EQ(r.output.find("warning:"), std::string::npos) << r.output;
+  for (const auto& entry : fs::directory_iterator(out / "plots")) {
+    EXPECT_NE(entry.path().extension(), ".png") << entry.path();
+    EXPECT_NE(entry.path().filename().string()[0], '.') << "temporary file left: " << entry.path();
+  }
+}
+
 std::vector<std::string> listing(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::recursive_directory_iterator(dir)) names.push_back(e.path().string());

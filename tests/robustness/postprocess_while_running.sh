@@ -44,7 +44,8 @@ passes=0 partial=0 previous=0
 while kill -0 "$solver" 2>/dev/null; do
   "$bin/bfsph-postprocess" "$work/run" --no-plots >"$work/post.log" 2>&1 ||
     fail "pass $((passes + 1)) next to the running solver: $(cat "$work/post.log")"
-  read -r count status <<<"$(check_outputs)" || fail "pass $((passes + 1)): outputs inconsistent"
+  result=$(check_outputs) || fail "pass $((passes + 1)): outputs inconsistent: $result"
+  read -r count status <<<"$result"
   ((count >= previous)) || fail "pass $((passes + 1)) saw $count snapshots after $previous"
   previous=$count passes=$((passes + 1))
   [[ $status != completed ]] && partial=$((partial + 1))
@@ -57,7 +58,8 @@ solver=
 
 # Afterwards, the whole run, with plots.
 "$bin/bfsph-postprocess" "$work/run" >"$work/post.log" 2>&1 || fail "final pass: $(cat "$work/post.log")"
-read -r count status <<<"$(check_outputs)" || fail "final pass: outputs inconsistent"
+result=$(check_outputs) || fail "final pass: outputs inconsistent: $result"
+read -r count status <<<"$result"
 [[ $status == completed && $count == 31 ]] || fail "final pass: $count snapshots, status $status"
 leftovers=$(find "$work/run" -name '.*.tmp*' | wc -l)
 ((leftovers == 0)) || fail "$leftovers temporary files left: $(find "$work/run" -name '.*.tmp*')"

@@ -78,10 +78,10 @@ class RunCasesTest(unittest.TestCase):
         self.assertIn("completed at t = 0.02", log)
 
     def test_a_killed_run_continues_from_its_checkpoint(self):
-        out = os.path.join(self.dir, "runs", "still_water_bump-0.02-t0.05")
+        out = os.path.join(self.dir, "runs", "still_water_bump-0.02-t0.5")
         pre = subprocess.run([os.path.join(BIN, "bfsph-preprocess"),
                               "geometries/still_water_bump/case.toml", "-o", out,
-                              "--set", "particles.dx=0.02", "--set", "time.end=0.05",
+                              "--set", "particles.dx=0.02", "--set", "time.end=0.5",
                               "--set", "time.checkpoint_interval=0"],
                              cwd=self.dir, capture_output=True, text=True)
         self.assertEqual(pre.returncode, 0, pre.stderr)
@@ -90,22 +90,23 @@ class RunCasesTest(unittest.TestCase):
                                   "--threads", "1"], cwd=self.dir, stdout=subprocess.DEVNULL,
                                  stderr=subprocess.DEVNULL)
         checkpoint = os.path.join(out, "checkpoint.h5")
-        for _ in range(400):
+        deadline = time.monotonic() + 120  # a loaded machine starts slowly
+        while time.monotonic() < deadline:
             if os.path.exists(checkpoint) or solve.poll() is not None:
                 break
             time.sleep(0.01)
         solve.kill()
         solve.wait()
-        if solve.returncode == 0:
-            self.skipTest("the solve finished before it could be killed")
+        # Killed before it finished, with a checkpoint: what the rest of the test needs.
+        self.assertEqual(solve.returncode, -9, "the solve ended before it could be killed")
         self.assertTrue(os.path.exists(checkpoint))
-        again = self.run_cases("0.05", "still_water_bump")
+        again = self.run_cases("0.5", "still_water_bump")
         self.assertEqual(again.returncode, 0, again.stderr)
         with open(os.path.join(out, "solve.log")) as f:
             log = f.read()
         self.assertIn("restart at t = ", log)
         self.assertEqual(log.count("Z start at t = "), 1, log)  # not solved afresh
-        self.assertIn("completed at t = 0.05", log)
+        self.assertIn("completed at t = 0.5", log)
 
     def test_override_and_a_case_without_a_list(self):
         r = self.run_cases("0.01", "still_water_bump")

@@ -18,7 +18,8 @@ std::filesystem::path temporary_path(const std::filesystem::path& target);
 // Writes bytes to path (not atomically: for a temporary); a WriteError naming path on failure.
 void write_file(const std::filesystem::path& path, std::string_view bytes);
 
-// fsync of a file or folder; a RunError naming it when the disk refuses (full, I/O error).
+// fsync of a file or folder; a WriteError naming it when it cannot be opened or the disk refuses
+// (full, I/O error). The folders themselves (OUT, OUT/snapshots) are not synced in theirs.
 void sync_to_disk(const std::filesystem::path& path);
 
 // Calls write(tmp), syncs tmp, renames it to target and syncs the folder; on any exception

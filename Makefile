@@ -4,7 +4,8 @@
 #   make test                 deps + build + every unit and regression test (ctest)
 #   make demo                 the seed's case, coarse and short, through all three stages
 #   make case NAME=<case> [DX=<m>] [TEND=<s>] [TAG=<t> SET='k=v ...']   one case into runs/<case>-<dx>/
-#   make cases [TEND=<s>]     every run of every case's validation.runs (else its own dx)
+#   make cases [TEND=<s>] [RUNS=<n>]   every run of every case's validation.runs (else its own
+#                             dx); RUNS=2 runs two at once, one thread each (logs in runs/batch-logs/)
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make alpha-sweep          ppe.alpha over still water and a coarse dam break -> reports/alpha_sweep.md
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
@@ -53,8 +54,9 @@ case: build
 	@bash scripts/run_case.sh $(NAME) "$(DX)" "$(TEND)" $(BIN) "$(TAG)" '$(SET)'
 
 # The validation batch: each case's validation.runs lists the runs its README reports.
+RUNS ?= 1
 cases: build
-	@bash scripts/run_cases.sh $(BIN) "$(TEND)" $(CASES)
+	@RUNS=$(RUNS) bash scripts/run_cases.sh $(BIN) "$(TEND)" $(CASES)
 
 # The seed's case, short: the first 0.3 s of the dam break (about two minutes on 2 cores).
 demo: build

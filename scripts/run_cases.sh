@@ -3,15 +3,27 @@
 # (one per line: DX TEND TAG KEY=VALUE ..., "-" for the case's own value or no tag; # comments),
 # or the case at its own dx when it has no such file. TEND on the command line overrides every
 # line's end time (a short smoke pass of the whole batch).
-#   scripts/run_cases.sh BIN TEND CASE...
+#   [RUNS=N] scripts/run_cases.sh BIN TEND CASE...
+# Every list is read before anything runs, so a bad line stops the batch before it starts. RUNS
+# (default 1) runs that many at once, each on one thread unless OMP_NUM_THREADS says otherwise,
+# with its output in runs/batch-logs/; on 2 cores RUNS=2 halves the batch. A run that fails does
+# not stop the others; the batch then exits 1 naming them.
 set -euo pipefail
 bin=$1
 tend_override=$2
 shift 2
+parallel=${RUNS:-1}
+if ! [[ $parallel =~ ^[1-9][0-9]*$ ]]; then
+  echo "run_cases: RUNS=$parallel: expected a whole number of runs at once, at least 1" >&2
+  exit 1
+fi
+
+# One entry per run: NAME DX TEND TAG [KEY=VALUE ...], "-" for an empty field.
+planned=()
 for c in "$@"; do
   list=geometries/$c/validation.runs
   if [ ! -f "$list" ]; then
-    bash scripts/run_case.sh "$c" "" "$tend_override" "$bin"
+    planned+=("$c - ${tend_override:--} -")
     continue
   fi
   line_no=0
@@ -24,11 +36,44 @@ for c in "$@"; do
       echo "run_cases: $list:$line_no: expected DX TEND TAG [KEY=VALUE ...], got '$line'" >&2
       exit 1
     fi
-    dx=${f[0]}; tend=${f[1]}; tag=${f[2]}
-    [ "$dx" = - ] && dx=
-    [ "$tend" = - ] && tend=
-    [ "$tag" = - ] && tag=
-    [ -n "$tend_override" ] && tend=$tend_override
-    bash scripts/run_case.sh "$c" "$dx" "$tend" "$bin" "$tag" "${f[@]:3}" </dev/null
+    [ -n "$tend_override" ] && f[1]=$tend_override
+    planned+=("$c ${f[*]}")
   done < "$list"
 done
+
+if ((parallel > 1)); then
+  export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+  mkdir -p runs/batch-logs
+fi
+failed=()
+declare -A label_of=()  # pid -> the run it is, for every run started and not yet waited for
+running=0               # (counted apart: set -u takes an empty associative array for unset)
+reap() {  # waits for one run to end and notes whether it failed
+  local pid= status=0
+  wait -n -p pid "${!label_of[@]}" || status=$?
+  ((status == 0)) || failed+=("${label_of[$pid]}")
+  unset "label_of[$pid]"
+  running=$((running - 1))
+}
+for entry in "${planned[@]}"; do
+  read -r -a f <<< "$entry"
+  for k in 1 2 3; do [ "${f[$k]}" = - ] && f[$k]=; done
+  args=("${f[0]}" "${f[1]}" "${f[2]}" "$bin" "${f[3]}" "${f[@]:4}")
+  label="${f[0]} ${f[1]:-(its dx)}${f[2]:+ to ${f[2]} s}${f[3]:+ [${f[3]}]}"
+  if ((parallel == 1)); then
+    bash scripts/run_case.sh "${args[@]}" </dev/null || failed+=("$label")
+    continue
+  fi
+  while ((running >= parallel)); do reap; done
+  log=runs/batch-logs/$(printf '%s' "${f[0]}-${f[1]:-dx}-${f[2]:-end}-${f[3]:-run}" | tr -c 'A-Za-z0-9._-' _).log
+  bash scripts/run_case.sh "${args[@]}" </dev/null >"$log" 2>&1 &
+  label_of[$!]=$label
+  running=$((running + 1))
+  echo "run_cases: started $label (output in $log)"
+done
+while ((running > 0)); do reap; done
+
+if ((${#failed[@]} > 0)); then
+  printf 'run_cases: failed: %s\n' "${failed[@]}" >&2
+  exit 1
+fi

@@ -30,9 +30,9 @@ class RunCasesTest(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
-    def run_cases(self, tend, *cases):
+    def run_cases(self, tend, *cases, runs="1"):
         # One thread per solve: ctest runs tests side by side on a 2-core machine.
-        env = dict(os.environ, OMP_NUM_THREADS="1")
+        env = dict(os.environ, OMP_NUM_THREADS="1", RUNS=runs)
         return subprocess.run(["bash", "scripts/run_cases.sh", BIN, tend, *cases], cwd=self.dir,
                               capture_output=True, text=True, env=env)
 
@@ -112,6 +112,40 @@ class RunCasesTest(unittest.TestCase):
         r = self.run_cases("0.01", "still_water_bump")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(os.listdir(os.path.join(self.dir, "runs")), ["still_water_bump-0.02-t0.01"])
+
+    def test_runs_side_by_side(self):
+        r = self.run_cases("", "dam_break_flat", "still_water_bump", runs="2")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        runs = os.path.join(self.dir, "runs")
+        folders = ["dam_break_flat-0.0146-t0.01", "dam_break_flat-0.00365-t0.01-coef",
+                   "still_water_bump-0.02"]
+        self.assertEqual(sorted(d for d in os.listdir(runs) if d != "batch-logs"), sorted(folders))
+        for d in folders:
+            self.assertTrue(os.path.isfile(os.path.join(runs, d, "summary.json")), d)
+        logs = os.listdir(os.path.join(runs, "batch-logs"))
+        self.assertEqual(len(logs), 3, logs)
+        self.assertEqual(r.stdout.count("run_cases: started "), 3, r.stdout)
+
+    def test_a_failed_run_does_not_stop_the_others(self):
+        # A dx the preprocessor refuses: that run fails, the other one still gets its folder.
+        with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "w") as f:
+            f.write("-0.01  0.01  -\n0.0146  0.01  -\n")
+        for runs in ("1", "2"):
+            r = self.run_cases("", "dam_break_flat", runs=runs)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("run_cases: failed: dam_break_flat -0.01 to 0.01 s", r.stderr)
+            self.assertTrue(os.path.isfile(os.path.join(
+                self.dir, "runs", "dam_break_flat-0.0146-t0.01", "summary.json")), runs)
+
+    def test_a_bad_line_or_runs_value_stops_the_batch_before_it_starts(self):
+        with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "a") as f:
+            f.write("0.0146 0.01\n")
+        r = self.run_cases("0.001", "still_water_bump", "dam_break_flat")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "runs")), "a run started")
+        r = self.run_cases("0.001", "still_water_bump", runs="two")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("RUNS=two: expected a whole number", r.stderr)
 
     def test_a_bad_line_names_file_and_line(self):
         with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "a") as f:

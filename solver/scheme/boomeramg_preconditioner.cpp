@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <numeric>
+#include <string>
 
 namespace bfsph::solver {
 
@@ -31,6 +33,22 @@ void* new_vector(int n) {
   return v;
 }
 
+// Open MPI's session directory of this process, when we chose it (removed at exit).
+std::string session_base;
+
+// Isolated singletons all name their session directory jf.0 under one base
+// (/tmp/ompi.<host>.<uid>): a run that finishes removes it while another, starting, creates its own
+// inside it, and that one's MPI_Init fails (seen once in ctest -j2 with a batch running). A base of
+// its own per process keeps them apart.
+void use_own_session_directory() {
+  if (std::getenv("OMPI_MCA_orte_tmpdir_base")) return;
+  const char* tmp = std::getenv("TMPDIR");
+  std::string name = std::string(tmp && *tmp ? tmp : "/tmp") + "/bfsph-mpi-XXXXXX";
+  if (!::mkdtemp(name.data())) return;  // Open MPI's default then, as before
+  session_base = name;
+  setenv("OMPI_MCA_orte_tmpdir_base", session_base.c_str(), 1);
+}
+
 }  // namespace
 
 // Runs with another solver never pay the start-up (about 0.5 s for a singleton rank here).
@@ -44,6 +62,7 @@ void start_multigrid_runtime() {
       // has started. A user's own settings win (overwrite = 0).
       setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
       setenv("PMIX_MCA_gds", "hash", 0);
+      use_own_session_directory();
       int provided = 0;
       MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
       std::atexit([] {
@@ -51,6 +70,8 @@ void start_multigrid_runtime() {
         int finalised = 0;
         MPI_Finalized(&finalised);
         if (!finalised) MPI_Finalize();
+        std::error_code ec;
+        if (!session_base.empty()) std::filesystem::remove_all(session_base, ec);
       });
     }
     HYPRE_Init();

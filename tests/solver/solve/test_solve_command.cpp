@@ -637,6 +637,26 @@ TEST(SolveCommand, RunFileRecordsTheThreadsAndStepsOfItsOwnProcess) {
   EXPECT_EQ(run.attribute_int("/", "process_steps"), 5);
 }
 
+TEST(SolveCommand, MultigridRunsKeepOpenMpiSessionStateToThemselves) {
+  // Two runs side by side once shared Open MPI's session folder (jf.0 of every isolated
+  // singleton) and one's MPI_Init failed when the other removed it: each run now has a folder of
+  // its own under TMPDIR, and removes it at exit. Two at once, twice, must all complete.
+  testing::TempDir dir;
+  const auto tmp = dir.path() / "tmp";
+  fs::create_directories(tmp);
+  const auto a = rigged_case(dir, tiny_dam_break, [](CaseData&) {});
+  const auto b = dir.path() / "b";
+  fs::copy(a, b, fs::copy_options::recursive);
+  for (int round = 0; round < 2; ++round) {
+    const auto r = run_command("export TMPDIR=" + quoted(tmp) + "; " + std::string(BFSPH_SOLVE) +
+                               " " + quoted(a) + " --quiet --threads 1 --max-steps 2 & " +
+                               std::string(BFSPH_SOLVE) + " " + quoted(b) +
+                               " --quiet --threads 1 --max-steps 2; s=$?; wait $! && exit $s");
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  EXPECT_TRUE(fs::is_empty(tmp)) << "a run left its session folder behind";
+}
+
 TEST(SolveCommand, ASplashFasterThanTheSpeedGuardIsNamed) {
   // Free fall from the top particle (0.288 m) is 2.38 m/s, so the default limit is 23.8 m/s; a
   // particle sent off at 40 m/s must stop the run by name even with the energy guard opened.

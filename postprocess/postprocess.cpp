@@ -312,6 +312,16 @@ bool make_plots(const Options& options, const Inputs& in, const History& h, cons
 void run(const Options& options, std::ostream& log, std::ostream& warnings) {
   const auto& out = options.out;
   const auto in = load_inputs(out, warnings);
+  {
+    // A postprocess (or preprocess) killed while writing left its temporary behind; one still
+    // running next to this one (or the solver's) keeps its own.
+    const auto any = [](std::string_view) { return true; };
+    const auto left = remove_temporaries(out, any, false) +
+                      remove_temporaries(out / "vtk", any, false) +
+                      remove_temporaries(out / "plots", any, false);
+    if (left > 0)
+      log << "  removed " << left << " temporary file(s) left by a stage killed while writing\n";
+  }
   if (in.snapshots.empty())
     warnings << "warning: " << solver::snapshot_dir(out).string() << ": no snapshots yet\n";
 

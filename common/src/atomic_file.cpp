@@ -1,9 +1,12 @@
 #include "bfsph/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <string_view>
@@ -19,6 +22,50 @@ std::filesystem::path temporary_path(const std::filesystem::path& target) {
   name += ".tmp";
   name += std::to_string(::getpid());
   return target.parent_path() / name;
+}
+
+namespace {
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
+
+std::string_view temporary_target(std::string_view name) {
+  const auto tmp = name.rfind(".tmp");
+  if (name.size() < 2 || name.front() != '.' || tmp == std::string_view::npos || tmp < 2 ||
+      !all_digits(name.substr(tmp + 4)))
+    return {};
+  return name.substr(1, tmp - 1);
+}
+
+std::size_t remove_temporaries(const std::filesystem::path& dir,
+                               const std::function<bool(std::string_view target)>& is_ours,
+                               bool any_writer) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const auto name = entry.path().filename().string();
+    const auto target = temporary_target(name);
+    if (target.empty() || !is_ours(target) || !entry.is_regular_file(ec)) continue;
+    if (!any_writer) {
+      const auto digits = std::string_view(name).substr(name.rfind(".tmp") + 4);
+      long pid = 0;
+      const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
+      // A process that still runs (or one we may not signal: alive too) keeps its file.
+      if (err != std::errc() || pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) == 0 ||
+          errno != ESRCH)
+        continue;
+    }
+    stale.push_back(entry.path());
+  }
+  std::size_t removed = 0;
+  for (const auto& p : stale)
+    if (fs::remove(p, ec)) ++removed;
+  return removed;
 }
 
 void sync_to_disk(const std::filesystem::path& path) {

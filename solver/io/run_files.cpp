@@ -39,15 +39,6 @@ bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-// The target's name if `name` is temporary_path(target)'s, else empty.
-std::string_view temporary_target(std::string_view name) {
-  const auto tmp = name.rfind(".tmp");
-  if (name.size() < 2 || name.front() != '.' || tmp == std::string_view::npos || tmp < 2 ||
-      !all_digits(name.substr(tmp + 4)))
-    return {};
-  return name.substr(1, tmp - 1);
-}
-
 bool is_snapshot_name(std::string_view name) {
   constexpr std::string_view prefix = "snap_", suffix = ".h5";
   return name.size() > prefix.size() + suffix.size() && name.starts_with(prefix) &&
@@ -58,23 +49,11 @@ bool is_snapshot_name(std::string_view name) {
 }  // namespace
 
 std::size_t remove_stale_temporaries(const fs::path& out_dir) {
-  std::size_t removed = 0;
-  const auto sweep = [&](const fs::path& dir, auto is_ours) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return;
-    std::vector<fs::path> stale;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      const auto name = entry.path().filename().string();
-      const auto target = temporary_target(name);
-      if (!target.empty() && is_ours(target) && entry.is_regular_file(ec))
-        stale.push_back(entry.path());
-    }
-    for (const auto& p : stale)
-      if (fs::remove(p, ec)) ++removed;
-  };
-  sweep(out_dir, [](std::string_view t) { return t == "run.h5" || t == "checkpoint.h5"; });
-  sweep(snapshot_dir(out_dir), is_snapshot_name);
-  return removed;
+  // Only one solver writes a run folder: any temporary of its files is a killed run's.
+  return remove_temporaries(
+             out_dir, [](std::string_view t) { return t == "run.h5" || t == "checkpoint.h5"; },
+             true) +
+         remove_temporaries(snapshot_dir(out_dir), is_snapshot_name, true);
 }
 
 // ---- run.h5 -------------------------------------------------------------------------------------

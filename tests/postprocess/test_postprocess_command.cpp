@@ -3,6 +3,7 @@
 // exit 1, nothing written.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -194,6 +195,37 @@ TEST(PostprocessCommand, ReadsBackEveryOutputOfAStillWaterRun) {
       run(std::string(BFSPH_POSTPROCESS) + " " + quoted(out) + " --plot-times 0.1 --no-plots");
   ASSERT_EQ(second.status, 0) << second.output;
   EXPECT_NE(second.output.find("0 .vtu written, 3 up to date"), std::string::npos) << second.output;
+}
+
+// The pid of a process that has just ended (not reused within the test, in practice).
+pid_t ended_process() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST(PostprocessCommand, TemporariesOfAKilledWriterAreRemovedAndALiveOnesKept) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto made = make_run(dir, out, true);
+  ASSERT_EQ(made.status, 0) << made.output;
+  const auto dead = std::to_string(ended_process()), alive = std::to_string(getpid());
+  fs::create_directories(out / "vtk");
+  fs::create_directories(out / "plots");
+  const std::vector<fs::path> left = {out / "vtk" / (".particles_000001.vtu.tmp" + dead),
+                                      out / (".summary.json.tmp" + dead),
+                                      out / "plots" / (".gauge_G_flat.png.tmp" + dead)};
+  const auto running = out / (".gauges.csv.tmp" + alive);  // a postprocess still writing it
+  for (const auto& p : left) std::ofstream(p) << "half";
+  std::ofstream(running) << "half";
+  const auto r = run(std::string(BFSPH_POSTPROCESS) + " " + quoted(out) + " --no-plots");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("removed 3 temporary file(s) left by a stage killed while writing"),
+            std::string::npos)
+      << r.output;
+  for (const auto& p : left) EXPECT_FALSE(fs::exists(p)) << p;
+  EXPECT_TRUE(fs::exists(running));
 }
 
 TEST(PostprocessCommand, APictureTheDiskTookOnlyPartOfStopsThePostprocess) {

@@ -12,8 +12,20 @@
 
 namespace bfsph {
 
-// Temporary sibling of `target` (same folder, so rename is atomic on POSIX file systems).
+// Temporary sibling of `target` (same folder, so rename is atomic on POSIX file systems):
+// ".<name>.tmp<pid>".
 std::filesystem::path temporary_path(const std::filesystem::path& target);
+
+// The target's file name if `name` is a temporary_path's, else empty.
+std::string_view temporary_target(std::string_view name);
+
+// Removes the temporaries in `dir` (not below it) of the targets `is_ours` accepts, left by a
+// writer that was killed: with any_writer, all of them (a folder only one program writes); else
+// only those whose writing process is gone (a folder several may write at once). Returns how
+// many were removed.
+std::size_t remove_temporaries(const std::filesystem::path& dir,
+                               const std::function<bool(std::string_view target)>& is_ours,
+                               bool any_writer);
 
 // Writes bytes to path (not atomically: for a temporary); a WriteError naming path on failure.
 void write_file(const std::filesystem::path& path, std::string_view bytes);

@@ -86,7 +86,9 @@ report:
 # Opt-in (hours on 2 cores if nothing stops early): every hard case of issue #7 at its own dx,
 # each held to its [guard] limits, then their table -> reports/hard_cases.md.
 hard-cases: build
-	@for c in $(HARD_CASES); do bash scripts/run_case.sh $$c "" "" $(BIN) || exit 1; done
+	@# A hard case that stops on its guard (exit 3) is a result; anything else stops the batch.
+	@for c in $(HARD_CASES); do bash scripts/run_case.sh $$c "" "" $(BIN); s=$$?; \
+	  [ $$s -eq 0 ] || [ $$s -eq 3 ] || exit $$s; done
 	@/usr/bin/python3 scripts/hard_cases.py --runs runs --out reports $(HARD_CASES)
 
 # A new case from a bed file (a CAD bed needs the built bfsph-preprocess: `make build` first).

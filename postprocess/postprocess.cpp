@@ -314,9 +314,13 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
   const auto in = load_inputs(out, warnings);
   {
     // A postprocess (or preprocess) killed while writing left its temporary behind; one still
-    // running next to this one (or the solver's) keeps its own.
+    // running next to this one keeps its own. The solver's are its own to sweep: it may run on
+    // another machine writing to this folder, where a pid means nothing here.
     const auto any = [](std::string_view) { return true; };
-    const auto left = remove_temporaries(out, any, false) +
+    const auto not_the_solvers = [](std::string_view t) {
+      return t != "run.h5" && t != "checkpoint.h5";
+    };
+    const auto left = remove_temporaries(out, not_the_solvers, false) +
                       remove_temporaries(out / "vtk", any, false) +
                       remove_temporaries(out / "plots", any, false);
     if (left > 0)

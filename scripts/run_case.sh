@@ -2,9 +2,19 @@
 # Runs the three stages of one case into runs/<case>-<dx>[-t<end>][-<tag>]/, skipping a stage
 # whose inputs are older than its outputs (so `make case` twice does nothing the second time).
 #   scripts/run_case.sh NAME [DX] [TEND] [BIN] [TAG] [KEY=VALUE ...]
+#   scripts/run_case.sh --folder NAME [DX] [TEND] [BIN] [TAG]   prints the run folder, runs nothing
 # KEY=VALUE pairs are --set options of the preprocessor (a TAG names the folder they go to); an
 # argument may hold several, separated by blanks, and quotes in them stay (TOML strings).
+# Exit status: 0 for a completed run (or one stopped by --max-steps); 3 for a run that failed
+# (stopped by a guard or an error, now or when it was made; its outputs are postprocessed all the
+# same); the solver's 128 + signal when it was interrupted (its checkpoint continues it, and
+# nothing is postprocessed); else the failing stage's.
 set -euo pipefail
+folder_only=false
+if [ "${1:-}" = --folder ]; then
+  folder_only=true
+  shift
+fi
 name=$1
 dx=${2:-}
 tend=${3:-}
@@ -17,6 +27,10 @@ if [ -z "$dx" ]; then
   dx=$(sed -n 's/^dx *= *\([0-9.eE+-]*\).*/\1/p' "$case_dir/case.toml" | head -1)
 fi
 out=runs/$name-$dx${tend:+-t$tend}${tag:+-$tag}
+if $folder_only; then
+  echo "$out"
+  exit 0
+fi
 sets=(--set "particles.dx=$dx")
 [ -n "$tend" ] && sets+=(--set "time.end=$tend")
 for arg in "$@"; do
@@ -35,7 +49,10 @@ if newer "$out/case.h5" "$case_dir" "$bin/bfsph-preprocess"; then
 fi
 # The run's status; "killed" for a run.h5 without one (the solver writes it at the end: a run
 # killed with SIGKILL, or by a machine that went down).
-status=$(/usr/bin/python3 -c "import h5py, sys; s = h5py.File(sys.argv[1]).attrs.get('status', 'killed'); print(s.decode() if isinstance(s, bytes) else s)" "$out/run.h5" 2>/dev/null || true)
+run_status() {
+  /usr/bin/python3 -c "import h5py, sys; s = h5py.File(sys.argv[1]).attrs.get('status', 'killed'); print(s.decode() if isinstance(s, bytes) else s)" "$out/run.h5" 2>/dev/null || true
+}
+status=$(run_status)
 # A finished run (completed, or failed: the same inputs fail the same way) is kept; an interrupted
 # or killed one (SIGTERM, --max-steps, SIGKILL) continues from its checkpoint; anything else is
 # solved afresh.
@@ -48,9 +65,23 @@ case "$status" in
     if ! $stale && [ -f "$out/checkpoint.h5" ]; then solve+=(--restart); else stale=true; fi ;;
   *) stale=true ;;
 esac
+# A stop (Ctrl-C, or the batch's SIGTERM to this run's process group) reaches the solver too,
+# which writes its checkpoint; this script waits for that and then exits with its status.
+trap 'echo "run_case: stopping $out" >&2' INT TERM
 if [ ${#solve[@]} -gt 0 ]; then
   $stale && rm -rf "$out/snapshots" "$out/run.h5" "$out/checkpoint.h5"
-  "${solve[@]}" || echo "run_case: the solve of $name stopped early; postprocessing what exists" >&2
+  solve_status=0
+  "${solve[@]}" || solve_status=$?
+  if ((solve_status >= 128)); then
+    echo "run_case: the solve of $out was interrupted; the same command continues it" >&2
+    exit "$solve_status"
+  fi
+  if ((solve_status != 0)); then
+    echo "run_case: the solve of $out stopped early; postprocessing what exists" >&2
+  fi
 fi
 "$bin/bfsph-postprocess" "$out"
 echo "run_case: $out/particles.pvd (ParaView), $out/plots/, $out/summary.json"
+case "$(run_status)" in
+  failed*) exit 3 ;;
+esac

@@ -4,10 +4,12 @@
 # or the case at its own dx when it has no such file. TEND on the command line overrides every
 # line's end time (a short smoke pass of the whole batch).
 #   [RUNS=N] scripts/run_cases.sh BIN TEND CASE...
-# Every list is read before anything runs, so a bad line stops the batch before it starts. RUNS
-# (default 1) runs that many at once, each on one thread unless OMP_NUM_THREADS says otherwise,
-# with its output in runs/batch-logs/; on 2 cores RUNS=2 halves the batch. A run that fails does
-# not stop the others; the batch then exits 1 naming them.
+# Every list is read before anything runs, so a bad line (or two lines for one run folder) stops
+# the batch before it starts. RUNS (default 1) runs that many at once, each on one thread unless
+# OMP_NUM_THREADS says otherwise, with its output in runs/batch-logs/<folder>.log; on 2 cores
+# RUNS=2 halves the batch. A run that fails does not stop the others; the batch then exits 1
+# naming them. Ctrl-C or SIGTERM stops the batch: the running solves write their checkpoints
+# (the same command continues them) and nothing new starts.
 set -euo pipefail
 bin=$1
 tend_override=$2
@@ -20,10 +22,24 @@ fi
 
 # One entry per run: NAME DX TEND TAG [KEY=VALUE ...], "-" for an empty field.
 planned=()
+declare -A line_of=()  # run folder -> the line that asked for it
+plan() {  # plan WHERE NAME DX TEND TAG [KEY=VALUE ...]
+  local where=$1 out
+  shift
+  local f=("$@")
+  for k in 1 2 3; do [ "${f[$k]}" = - ] && f[$k]=; done
+  out=$(bash scripts/run_case.sh --folder "${f[0]}" "${f[1]}" "${f[2]}" "$bin" "${f[3]}")
+  if [ -n "${line_of[$out]:-}" ]; then
+    echo "run_cases: $where: the same run folder $out as ${line_of[$out]}" >&2
+    exit 1
+  fi
+  line_of[$out]=$where
+  planned+=("$*")
+}
 for c in "$@"; do
   list=geometries/$c/validation.runs
   if [ ! -f "$list" ]; then
-    planned+=("$c - ${tend_override:--} -")
+    plan "case $c" "$c" - "${tend_override:--}" -
     continue
   fi
   line_no=0
@@ -37,7 +53,7 @@ for c in "$@"; do
       exit 1
     fi
     [ -n "$tend_override" ] && f[1]=$tend_override
-    planned+=("$c ${f[*]}")
+    plan "$list:$line_no" "$c" "${f[@]}"
   done < "$list"
 done
 
@@ -45,12 +61,27 @@ if ((parallel > 1)); then
   export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
   mkdir -p runs/batch-logs
 fi
+# Each run in a process group of its own (job control), so that stopping the batch reaches the
+# run's stages, and a terminal's Ctrl-C reaches the batch rather than each run on its own.
+set -m
 failed=()
 declare -A label_of=()  # pid -> the run it is, for every run started and not yet waited for
 running=0               # (counted apart: set -u takes an empty associative array for unset)
+stop() {
+  trap - INT TERM
+  echo "run_cases: stopping: the running solves write their checkpoints; the same command" \
+    "continues them" >&2
+  if ((running > 0)); then
+    for pid in "${!label_of[@]}"; do kill -TERM -- "-$pid" 2>/dev/null || true; done
+  fi
+  wait || true
+  exit 130
+}
+trap stop INT TERM
 reap() {  # waits for one run to end and notes whether it failed
   local pid= status=0
   wait -n -p pid "${!label_of[@]}" || status=$?
+  [ -n "$pid" ] || return 0  # a signal interrupted the wait: stop() takes over
   ((status == 0)) || failed+=("${label_of[$pid]}")
   unset "label_of[$pid]"
   running=$((running - 1))
@@ -60,16 +91,17 @@ for entry in "${planned[@]}"; do
   for k in 1 2 3; do [ "${f[$k]}" = - ] && f[$k]=; done
   args=("${f[0]}" "${f[1]}" "${f[2]}" "$bin" "${f[3]}" "${f[@]:4}")
   label="${f[0]} ${f[1]:-(its dx)}${f[2]:+ to ${f[2]} s}${f[3]:+ [${f[3]}]}"
-  if ((parallel == 1)); then
-    bash scripts/run_case.sh "${args[@]}" </dev/null || failed+=("$label")
-    continue
-  fi
   while ((running >= parallel)); do reap; done
-  log=runs/batch-logs/$(printf '%s' "${f[0]}-${f[1]:-dx}-${f[2]:-end}-${f[3]:-run}" | tr -c 'A-Za-z0-9._-' _).log
-  bash scripts/run_case.sh "${args[@]}" </dev/null >"$log" 2>&1 &
+  if ((parallel == 1)); then
+    bash scripts/run_case.sh "${args[@]}" </dev/null &
+  else
+    out=$(bash scripts/run_case.sh --folder "${args[@]:0:5}")
+    log=runs/batch-logs/$(basename "$out").log
+    bash scripts/run_case.sh "${args[@]}" </dev/null >"$log" 2>&1 &
+    echo "run_cases: started $label (output in $log)"
+  fi
   label_of[$!]=$label
   running=$((running + 1))
-  echo "run_cases: started $label (output in $log)"
 done
 while ((running > 0)); do reap; done
 

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string_view>
 
 #include "bfsph/error.hpp"
@@ -56,8 +57,8 @@ std::size_t remove_temporaries(const std::filesystem::path& dir,
       long pid = 0;
       const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
       // A process that still runs (or one we may not signal: alive too) keeps its file.
-      if (err != std::errc() || pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) == 0 ||
-          errno != ESRCH)
+      if (err != std::errc() || pid <= 0 || pid > std::numeric_limits<pid_t>::max() ||
+          ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
         continue;
     }
     stale.push_back(entry.path());

@@ -114,16 +114,16 @@ class RunCasesTest(unittest.TestCase):
         self.assertEqual(os.listdir(os.path.join(self.dir, "runs")), ["still_water_bump-0.02-t0.01"])
 
     def test_runs_side_by_side(self):
-        r = self.run_cases("", "dam_break_flat", "still_water_bump", runs="2")
+        r = self.run_cases("0.01", "dam_break_flat", "still_water_bump", runs="2")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         runs = os.path.join(self.dir, "runs")
         folders = ["dam_break_flat-0.0146-t0.01", "dam_break_flat-0.00365-t0.01-coef",
-                   "still_water_bump-0.02"]
+                   "still_water_bump-0.02-t0.01"]
         self.assertEqual(sorted(d for d in os.listdir(runs) if d != "batch-logs"), sorted(folders))
         for d in folders:
             self.assertTrue(os.path.isfile(os.path.join(runs, d, "summary.json")), d)
         logs = os.listdir(os.path.join(runs, "batch-logs"))
-        self.assertEqual(len(logs), 3, logs)
+        self.assertEqual(sorted(logs), sorted(d + ".log" for d in folders))
         self.assertEqual(r.stdout.count("run_cases: started "), 3, r.stdout)
 
     def test_a_failed_run_does_not_stop_the_others(self):
@@ -131,6 +131,7 @@ class RunCasesTest(unittest.TestCase):
         with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "w") as f:
             f.write("-0.01  0.01  -\n0.0146  0.01  -\n")
         for runs in ("1", "2"):
+            shutil.rmtree(os.path.join(self.dir, "runs"), ignore_errors=True)
             r = self.run_cases("", "dam_break_flat", runs=runs)
             self.assertEqual(r.returncode, 1, r.stderr)
             self.assertIn("run_cases: failed: dam_break_flat -0.01 to 0.01 s", r.stderr)
@@ -146,6 +147,53 @@ class RunCasesTest(unittest.TestCase):
         r = self.run_cases("0.001", "still_water_bump", runs="two")
         self.assertEqual(r.returncode, 1)
         self.assertIn("RUNS=two: expected a whole number", r.stderr)
+
+    def test_a_guard_stop_is_listed_as_failed(self):
+        # A blow-up guard that cannot be met: the run stops with its cause (exit 3).
+        with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "w") as f:
+            f.write("0.0146  0.05  tight  guard.speed_factor=0.05\n")
+        r = self.run_cases("", "dam_break_flat")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("run_cases: failed: dam_break_flat 0.0146 to 0.05 s [tight]", r.stderr)
+        out = os.path.join(self.dir, "runs", "dam_break_flat-0.0146-t0.05-tight")
+        self.assertTrue(os.path.isfile(os.path.join(out, "summary.json")), "not postprocessed")
+
+    def test_two_lines_for_one_folder_stop_the_batch_before_it_starts(self):
+        with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "w") as f:
+            f.write("0.00365  0.01  -\n-  0.01  -  shifting.coefficient=1.5\n")
+        r = self.run_cases("", "dam_break_flat", runs="2")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("validation.runs:2: the same run folder runs/dam_break_flat-0.00365-t0.01 as "
+                      "geometries/dam_break_flat/validation.runs:1", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "runs", "dam_break_flat-0.00365-t0.01")))
+
+    def test_sigterm_stops_the_batch_and_its_runs_checkpoint(self):
+        with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "w") as f:
+            # Two runs of a few seconds each, stopped early in both; the third must not start.
+            f.write("0.0073  0.4  -\n0.0073  0.4  b  shifting.coefficient=1.5\n0.0146  0.3  -\n")
+        env = dict(os.environ, OMP_NUM_THREADS="1", RUNS="2")
+        batch = subprocess.Popen(["bash", "scripts/run_cases.sh", BIN, "", "dam_break_flat"],
+                                 cwd=self.dir, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True, env=env)
+        runs = os.path.join(self.dir, "runs")
+        started = ("dam_break_flat-0.0073-t0.4", "dam_break_flat-0.0073-t0.4-b")
+        first = [os.path.join(runs, d, "snapshots", "snap_000002.h5") for d in started]
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not all(os.path.exists(p) for p in first):
+            time.sleep(0.05)
+        batch.terminate()
+        _, err = batch.communicate(timeout=120)
+        self.assertEqual(batch.returncode, 130, err)
+        self.assertIn("run_cases: stopping", err)
+        for d in started:
+            with open(os.path.join(runs, d, "solve.log")) as f:
+                log = f.read()
+            if "completed at" in log:
+                continue  # it finished before the signal (a fast machine)
+            self.assertIn("interrupted at t = ", log)
+            self.assertTrue(os.path.isfile(os.path.join(runs, d, "checkpoint.h5")), d)
+        self.assertFalse(os.path.exists(os.path.join(runs, "dam_break_flat-0.0146-t0.3")),
+                         "a run started after the signal")
 
     def test_a_bad_line_names_file_and_line(self):
         with open(os.path.join(self.dir, "geometries", "dam_break_flat", "validation.runs"), "a") as f:

@@ -640,10 +640,15 @@ TEST(SolveCommand, RunFileRecordsTheThreadsAndStepsOfItsOwnProcess) {
 TEST(SolveCommand, MultigridRunsKeepOpenMpiSessionStateToThemselves) {
   // Two runs side by side once shared Open MPI's session folder (jf.0 of every isolated
   // singleton) and one's MPI_Init failed when the other removed it: each run now has a folder of
-  // its own under TMPDIR, and removes it at exit. Two at once, twice, must all complete.
+  // its own under TMPDIR, and removes it at exit. The shared folder's place is taken by a file
+  // here, so a run that still used it could not start at all; two at once, twice, must complete.
   testing::TempDir dir;
   const auto tmp = dir.path() / "tmp";
   fs::create_directories(tmp);
+  std::array<char, 256> host{};
+  ASSERT_EQ(gethostname(host.data(), host.size() - 1), 0);
+  const auto shared = tmp / ("ompi." + std::string(host.data()) + "." + std::to_string(getuid()));
+  std::ofstream(shared) << "not a folder";
   const auto a = rigged_case(dir, tiny_dam_break, [](CaseData&) {});
   const auto b = dir.path() / "b";
   fs::copy(a, b, fs::copy_options::recursive);
@@ -654,6 +659,7 @@ TEST(SolveCommand, MultigridRunsKeepOpenMpiSessionStateToThemselves) {
                                " --quiet --threads 1 --max-steps 2; s=$?; wait $! && exit $s");
     ASSERT_EQ(r.status, 0) << r.output;
   }
+  fs::remove(shared);
   EXPECT_TRUE(fs::is_empty(tmp)) << "a run left its session folder behind";
 }
 

@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "bfsph/atomic_file.hpp"
-#include "bfsph/error.hpp"
 #include "bfsph/vtk_particles.hpp"
+#include "bfsph/vtk_xml.hpp"
 
 namespace bfsph::post {
 
@@ -57,16 +57,8 @@ void write_bottom_vtp(const fs::path& vtp, std::span<const double> x, std::span<
   vtkNew<vtkPolyData> bed;
   bed->SetPoints(points);
   bed->SetLines(lines);
-  write_atomically(vtp, [&](const fs::path& tmp) {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetInputData(bed);
-    writer->SetDataModeToBinary();
-    writer->SetCompressorTypeToZLib();
-    writer->WriteToOutputStringOn();  // as the particles (write_particles_vtu): VTK 9.1 on a full
-                                      // disk
-    if (writer->Write() != 1) throw RunError(vtp.string() + ": VTK could not encode the bed");
-    write_file(tmp, writer->GetOutputString());
-  });
+  write_atomically(
+      vtp, [&](const fs::path& tmp) { write_vtk_xml<vtkXMLPolyDataWriter>(tmp, bed, "the bed"); });
 }
 
 void write_pvd(const fs::path& pvd, const std::vector<PvdEntry>& entries) {

@@ -25,20 +25,20 @@ std::filesystem::path temporary_path(const std::filesystem::path& target) {
   return target.parent_path() / name;
 }
 
-namespace {
-
 bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-}  // namespace
-
-std::string_view temporary_target(std::string_view name) {
+std::optional<TemporaryName> parse_temporary(std::string_view name) {
   const auto tmp = name.rfind(".tmp");
-  if (name.size() < 2 || name.front() != '.' || tmp == std::string_view::npos || tmp < 2 ||
-      !all_digits(name.substr(tmp + 4)))
-    return {};
-  return name.substr(1, tmp - 1);
+  if (name.size() < 2 || name.front() != '.' || tmp == std::string_view::npos || tmp < 2)
+    return std::nullopt;
+  const auto digits = name.substr(tmp + 4);
+  long pid = 0;
+  if (!all_digits(digits)) return std::nullopt;
+  const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
+  if (err != std::errc()) return std::nullopt;
+  return TemporaryName{name.substr(1, tmp - 1), pid};
 }
 
 std::size_t remove_temporaries(const std::filesystem::path& dir,
@@ -50,14 +50,12 @@ std::size_t remove_temporaries(const std::filesystem::path& dir,
   std::vector<fs::path> stale;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const auto name = entry.path().filename().string();
-    const auto target = temporary_target(name);
-    if (target.empty() || !is_ours(target) || !entry.is_regular_file(ec)) continue;
+    const auto temporary = parse_temporary(name);
+    if (!temporary || !is_ours(temporary->target) || !entry.is_regular_file(ec)) continue;
     if (!any_writer) {
-      const auto digits = std::string_view(name).substr(name.rfind(".tmp") + 4);
-      long pid = 0;
-      const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
+      const long pid = temporary->writer_pid;
       // A process that still runs (or one we may not signal: alive too) keeps its file.
-      if (err != std::errc() || pid <= 0 || pid > std::numeric_limits<pid_t>::max() ||
+      if (pid <= 0 || pid > std::numeric_limits<pid_t>::max() ||
           ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
         continue;
     }

@@ -10,8 +10,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include "bfsph/atomic_file.hpp"
-#include "bfsph/error.hpp"
+#include "bfsph/vtk_xml.hpp"
 
 namespace bfsph {
 
@@ -60,15 +59,7 @@ void write_particles_vtu(const std::filesystem::path& path, const VtkParticleFie
   add_scalar<vtkIntArray>(grid, "free_surface", f.free_surface);
   add_scalar<vtkTypeInt64Array>(grid, "id", f.id);
   add_scalar<vtkDoubleArray>(grid, "volume", f.volume);
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetInputData(grid);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  // Built in memory and written by us: VTK 9.1's writer frees its position arrays twice when the
-  // disk fills under it (SIGSEGV in vtkXMLUnstructuredDataWriter::DeletePositionArrays).
-  writer->WriteToOutputStringOn();
-  if (writer->Write() != 1) throw RunError(path.string() + ": VTK could not encode the particles");
-  write_file(path, writer->GetOutputString());
+  write_vtk_xml<vtkXMLUnstructuredGridWriter>(path, grid, "the particles");
 }
 
 }  // namespace bfsph

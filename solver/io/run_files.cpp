@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
@@ -35,15 +36,22 @@ fs::path snapshot_path(const fs::path& out_dir, std::int64_t index) {
 
 namespace {
 
-bool all_digits(std::string_view s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+// The number of a snapshot's file name snap_<digits>.h5, none for any other name.
+std::optional<std::int64_t> snapshot_index(std::string_view name) {
+  constexpr std::string_view prefix = "snap_", suffix = ".h5";
+  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) ||
+      !name.ends_with(suffix))
+    return std::nullopt;
+  const auto digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  std::int64_t index = 0;
+  if (!all_digits(digits)) return std::nullopt;
+  const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  if (err != std::errc()) return std::nullopt;
+  return index;
 }
 
 bool is_snapshot_name(std::string_view name) {
-  constexpr std::string_view prefix = "snap_", suffix = ".h5";
-  return name.size() > prefix.size() + suffix.size() && name.starts_with(prefix) &&
-         name.ends_with(suffix) &&
-         all_digits(name.substr(prefix.size(), name.size() - prefix.size() - suffix.size()));
+  return snapshot_index(name).has_value();
 }
 
 }  // namespace
@@ -327,20 +335,9 @@ std::vector<fs::path> list_snapshots(const fs::path& out_dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return {};
   for (const auto& entry : fs::directory_iterator(dir)) {
-    const auto name = entry.path().filename().string();
-    constexpr std::string_view prefix = "snap_", suffix = ".h5";
-    if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) ||
-        !name.ends_with(suffix))
-      continue;
-    const auto digits =
-        std::string_view(name).substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-    std::int64_t index = 0;
-    const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-    if (err != std::errc() || end != digits.data() + digits.size() ||
-        !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      continue;
-    if (!entry.is_regular_file(ec)) continue;
-    found.emplace_back(index, entry.path());
+    const auto index = snapshot_index(entry.path().filename().string());
+    if (!index || !entry.is_regular_file(ec)) continue;
+    found.emplace_back(*index, entry.path());
   }
   // By number, not by name: past snap_999999 the names stop sorting in output order.
   std::sort(found.begin(), found.end());

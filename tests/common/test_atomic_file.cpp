@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,21 @@ std::size_t files_in(const std::filesystem::path& dir) {
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
   return n;
+}
+
+TEST(TemporaryName, TakesATemporaryPathApartAndRejectsOtherNames) {
+  const auto own = temporary_path("/out/snap_000012.h5").filename().string();
+  const auto parsed = parse_temporary(own);
+  ASSERT_TRUE(parsed);
+  EXPECT_EQ(parsed->target, "snap_000012.h5");
+  EXPECT_EQ(parsed->writer_pid, static_cast<long>(::getpid()));
+  EXPECT_EQ(parse_temporary(".run.h5.tmp42")->target, "run.h5");
+  for (const char* other : {"run.h5", ".run.h5.tmp", ".run.h5.tmp4x", "run.h5.tmp42", ".tmp42",
+                            ".run.h5.tmp99999999999999999999999"})
+    EXPECT_FALSE(parse_temporary(other)) << other;
+  EXPECT_TRUE(all_digits("0123456789"));
+  EXPECT_FALSE(all_digits(""));
+  EXPECT_FALSE(all_digits("12a"));
 }
 
 TEST(WriteAtomically, LeavesTheFileWholeAndNoTemporary) {

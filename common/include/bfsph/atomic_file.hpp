@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -16,8 +17,17 @@ namespace bfsph {
 // ".<name>.tmp<pid>".
 std::filesystem::path temporary_path(const std::filesystem::path& target);
 
-// The target's file name if `name` is a temporary_path's, else empty.
-std::string_view temporary_target(std::string_view name);
+// True for a non-empty run of the decimal digits 0-9 (file-name counters and pids).
+bool all_digits(std::string_view s);
+
+// A temporary_path's file name taken apart: the target's file name and the writer's pid.
+struct TemporaryName {
+  std::string_view target;
+  long writer_pid = 0;
+};
+
+// `name` taken apart if it is a temporary_path's file name (a pid that fits a long), else none.
+std::optional<TemporaryName> parse_temporary(std::string_view name);
 
 // Removes the temporaries in `dir` (not below it) of the targets `is_ours` accepts, left by a
 // writer that was killed: with any_writer, all of them (a folder only one program writes); else

@@ -34,11 +34,11 @@ std::optional<TemporaryName> parse_temporary(std::string_view name) {
   if (name.size() < 2 || name.front() != '.' || tmp == std::string_view::npos || tmp < 2)
     return std::nullopt;
   const auto digits = name.substr(tmp + 4);
-  long pid = 0;
   if (!all_digits(digits)) return std::nullopt;
+  long pid = 0;
   const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
-  if (err != std::errc()) return std::nullopt;
-  return TemporaryName{name.substr(1, tmp - 1), pid};
+  // Digits too many for a pid still make a temporary, of no process that can be alive.
+  return TemporaryName{name.substr(1, tmp - 1), err == std::errc() ? pid : 0};
 }
 
 std::size_t remove_temporaries(const std::filesystem::path& dir,

@@ -24,8 +24,11 @@ TEST(TemporaryName, TakesATemporaryPathApartAndRejectsOtherNames) {
   EXPECT_EQ(parsed->target, "snap_000012.h5");
   EXPECT_EQ(parsed->writer_pid, static_cast<long>(::getpid()));
   EXPECT_EQ(parse_temporary(".run.h5.tmp42")->target, "run.h5");
-  for (const char* other : {"run.h5", ".run.h5.tmp", ".run.h5.tmp4x", "run.h5.tmp42", ".tmp42",
-                            ".run.h5.tmp99999999999999999999999"})
+  const auto overflow = parse_temporary(".run.h5.tmp99999999999999999999999");
+  ASSERT_TRUE(overflow);
+  EXPECT_EQ(overflow->target, "run.h5");
+  EXPECT_EQ(overflow->writer_pid, 0);
+  for (const char* other : {"run.h5", ".run.h5.tmp", ".run.h5.tmp4x", "run.h5.tmp42", ".tmp42"})
     EXPECT_FALSE(parse_temporary(other)) << other;
   EXPECT_TRUE(all_digits("0123456789"));
   EXPECT_FALSE(all_digits(""));

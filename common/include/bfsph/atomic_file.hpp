@@ -20,13 +20,14 @@ std::filesystem::path temporary_path(const std::filesystem::path& target);
 // True for a non-empty run of the decimal digits 0-9 (file-name counters and pids).
 bool all_digits(std::string_view s);
 
-// A temporary_path's file name taken apart: the target's file name and the writer's pid.
+// A temporary_path's file name taken apart: the target's file name and the writer's pid (0 when
+// the digits do not fit a long).
 struct TemporaryName {
   std::string_view target;
   long writer_pid = 0;
 };
 
-// `name` taken apart if it is a temporary_path's file name (a pid that fits a long), else none.
+// `name` taken apart if it is a temporary_path's file name, else none.
 std::optional<TemporaryName> parse_temporary(std::string_view name);
 
 // Removes the temporaries in `dir` (not below it) of the targets `is_ours` accepts, left by a

@@ -64,7 +64,7 @@ SOLVER_SIZES_SOME = [("bench_basin", 0.01, ["bicgstab_amg", "bicgstab_amg+amg_re
 QUICK_SOLVER_SIZES = [("cadam_bump", 0.04)]
 
 # Saved results of an older measurement method are not reused.
-METHOD = "restart-1-vs-1+N"  # with --repeat, the fastest of the repeats
+METHOD = "restart-1+N-steps-2..N+1"  # with --repeat, the fastest of the repeats
 
 PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "output", "other"]
 COMPUTE_PHASES = ["neighbours", "operators", "ppe_assembly", "ppe_solve", "shifting", "other"]
@@ -255,8 +255,14 @@ def read_run(run_dir: Path, last_steps: int | None = None) -> dict:
             raises = [int(v) for v in f["timing/peak_raise_bytes"][()]]
             peak = {"peak_rss_start_bytes": int(f["timing/peak_rss_start_bytes"][0]),
                     "peak_raise_bytes": dict(zip(names.splitlines(), raises))}
+        steps = {}
+        if "timing/step_wall_seconds" in f:  # this process's steps, one by one
+            steps = {"step_wall_seconds": [float(v) for v in f["timing/step_wall_seconds"][()]],
+                     "step_phase_seconds": {k: [float(v) for v in f[f"timing/step_seconds/{k}"][()]]
+                                            for k in names.splitlines()}}
         return {
             **peak,
+            **steps,
             "status": status,
             "wall_seconds": float(f.attrs["wall_seconds"]),
             "steps_logged": int(dt.size),
@@ -306,55 +312,60 @@ def solve(args, case_dir: Path, run_dir: Path, threads: int, steps: int, restart
     return out
 
 
-def difference(a: dict, b: dict) -> dict:
-    """Per-step figures from two restarts of the same checkpoint, `a` with 1 step and `b` with
-    1 + N: (b - a) / N, so the first step of a process (it allocates and first touches every
-    buffer, and costs up to twice a later one) cancels like the start-up does. Per-step logs
-    (dt, PPE iterations) are b's steps 2 .. N+1."""
-    n = b["steps"] - a["steps"]
+def later_steps(m: dict, skip: int = 1) -> dict:
+    """Per-step figures of one restart of 1 + N steps from its own per-step timers (run.h5
+    /timing/step_seconds, /timing/step_wall_seconds): the means over its steps after the first
+    `skip`, so that the first step of a process (it allocates and first touches every buffer, and
+    costs up to twice a later one, by a varying amount) is left out of the figures rather than
+    subtracted with its noise. Per-step logs (dt, PPE iterations) are the same steps."""
+    wall = m["step_wall_seconds"][skip:]
+    n = len(wall)
     if n <= 0:
-        raise ValueError("difference: b must run more steps than a")
+        raise ValueError("later_steps: the run has no step after the ones skipped")
+    per = m["step_phase_seconds"]
+
+    def mean(series):
+        return sum(series[skip:]) / n
+
     named = [k for k in PHASES if k != "other"]
-    phases = {k: (b["phases"].get(k, 0.0) - a["phases"].get(k, 0.0)) / n for k in named}
-
-    def unattributed(m):
-        return m["wall_seconds"] - sum(m["phases"].get(k, 0.0) for k in named)
-
-    phases["other"] = (unattributed(b) - unattributed(a)) / n
-    compute = ((b["wall_seconds"] - b["phases"].get("output", 0.0)) -
-               (a["wall_seconds"] - a["phases"].get("output", 0.0))) / n
-    skip = a["steps"]
-    dt, it, res = (b[k][skip:] for k in ("log_dt", "log_ppe_iterations", "log_ppe_residual"))
-    return {"threads": b["threads"], "steps": n, "exit_code": 0,
+    phases = {k: mean(per.get(k, [0.0] * (n + skip))) for k in named}
+    phases["other"] = sum(w - sum(per.get(k, [0.0] * (n + skip))[skip + i] for k in named)
+                          for i, w in enumerate(wall)) / n
+    output = per.get("output", [0.0] * (n + skip))
+    compute = sum(w - output[skip + i] for i, w in enumerate(wall)) / n
+    dt, it, res = (m[k][skip:] for k in ("log_dt", "log_ppe_iterations", "log_ppe_residual"))
+    first = m["process_seconds"] - sum(wall)  # start-up and first step(s), as a whole process
+    return {"threads": m["threads"], "steps": n, "exit_code": 0,
             "phases_per_step": phases, "seconds_per_step": compute,
-            "checkpoint_seconds": b["phases"].get("output", 0.0),
+            "checkpoint_seconds": m["phases"].get("output", 0.0) - sum(output),
             "dt_mean": sum(dt) / len(dt), "ppe_iterations_mean": sum(it) / len(it),
             "ppe_iterations_max": int(max(it)), "ppe_residual_max": max(res),
-            "max_rss_bytes": max(a.get("max_rss_bytes", 0), b.get("max_rss_bytes", 0)),
-            **{k: b[k] for k in ("peak_rss_start_bytes", "peak_raise_bytes") if k in b},
-            "process_seconds": [a["process_seconds"], b["process_seconds"]],
-            "wall_seconds": [a["wall_seconds"], b["wall_seconds"]]}
+            "max_rss_bytes": m.get("max_rss_bytes", 0),
+            **{k: m[k] for k in ("peak_rss_start_bytes", "peak_raise_bytes") if k in m},
+            "first_steps_process_seconds": first,
+            "process_seconds": m["process_seconds"], "wall_seconds": m["wall_seconds"]}
 
 
 def fastest(runs: list) -> dict:
     """Of repeated runs of the same steps (the same results, by the bit-identical restart), the one
-    with the least compute time (wall minus output): the VM's noise only ever adds time."""
-    return min(runs, key=lambda m: m["wall_seconds"] - m["phases"].get("output", 0.0))
+    whose steps after the first took the least compute time (wall minus output): the VM's noise
+    only ever adds time."""
+    return min(runs, key=lambda m: later_steps(m)["seconds_per_step"])
 
 
 def measure(args, case_dir: Path, run_base: Path, threads: int, n: int, warm_dir: Path) -> dict:
-    """Restarts from warm_dir's checkpoint for 1 and for 1 + n steps, each args.repeat times
-    (interleaved), the fastest of each; their difference."""
-    runs = {"a": [], "b": []}
+    """Restarts from warm_dir's checkpoint for 1 + n steps, args.repeat times; the fastest one's
+    steps 2 .. n+1."""
+    runs = []
     for _ in range(max(1, getattr(args, "repeat", 1))):
-        for key, steps in (("a", 1), ("b", 1 + n)):
-            m = solve(args, case_dir, run_base.with_name(f"{run_base.name}-{key}"), threads, steps,
-                      warm_dir)
-            if m["exit_code"] != 0:
-                return m
-            runs[key].append(m)
-    d = difference(fastest(runs["a"]), fastest(runs["b"]))
-    d["repeats"] = len(runs["b"])
+        m = solve(args, case_dir, run_base, threads, 1 + n, warm_dir)
+        if m["exit_code"] != 0:
+            return m
+        if "step_wall_seconds" not in m:
+            raise RuntimeError(f"{run_base}: run.h5 has no per-step timers (an older bfsph-solve?)")
+        runs.append(m)
+    d = later_steps(fastest(runs))
+    d["repeats"] = len(runs)
     return d
 
 
@@ -370,7 +381,7 @@ def size_result(args, case: str, dx: float, w: int, n: int, nthreads: int) -> di
     res = {"case": case, "dx": dx, "dir": str(base), "particles": counts, "warmup_steps": w,
            "measured_steps": n, "runs": {}}
     for t in sorted({1, nthreads}):
-        log(f"  restarts of 1 and 1+{n} steps on {t} thread(s)")
+        log(f"  restarts of 1+{n} steps on {t} thread(s)")
         m = measure(args, base / "case", base / f"threads{t}", t, n, base / "warmup")
         if m["exit_code"] != 0:
             raise RuntimeError(f"{case} dx={dx} on {t} threads failed: {m.get('error')}")
@@ -481,7 +492,7 @@ def solver_result(args, size: dict, solver: str, tol: float, nthreads: int,
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     tag = f"{solver}-tol{tol:g}"
     sets = solver_sets(solver) + [f"ppe.tolerance={tol:g}"]
-    log(f"  solver {solver}, tolerance {tol:g}: restarts of 1 and 1+{n} steps on {nthreads} thread(s)")
+    log(f"  solver {solver}, tolerance {tol:g}: restarts of 1+{n} steps on {nthreads} thread(s)")
     preprocess(args, case, dx, base / f"case-{tag}", sets)
     m = measure(args, base / f"case-{tag}", base / f"solver-{tag}", nthreads, n, base / "warmup")
     row = {"case": case, "dx": dx, "fluid": size["particles"]["fluid"],
@@ -504,10 +515,10 @@ def profile(args, size: dict, nthreads: int) -> dict:
     case, dx, n = size["case"], size["dx"], size["measured_steps"]
     base = args.out_dir / f"{case}-{fmt_dx(dx)}"
     data = base / "perf.data"
-    # Skip most of the start-up and first step: recording starts after half the time the 1-step
-    # restart of the measurement took as a whole process (all of it can exceed the whole of this
-    # run when the machine's load changes, leaving no samples).
-    delay = int(500 * size["runs"]["1"]["process_seconds"][0])
+    # Skip most of the start-up and first step: recording starts after half the time the
+    # measurement's 1-thread restart took to the end of its first step (all of it can exceed the
+    # whole of this run when the machine's load changes, leaving no samples).
+    delay = int(500 * size["runs"]["1"]["first_steps_process_seconds"])
     log(f"perf record: {case} dx = {fmt_dx(dx)}, 1+{n} steps on 1 thread, the first {delay} ms skipped")
     m = solve(args, base / "case", base / "perf", 1, 1 + n, base / "warmup", perf_data=data,
               perf_delay_ms=delay)
@@ -595,7 +606,7 @@ def targets(report: dict) -> list:
     # 3. OpenMP efficiency, operators and assembly, every size with >= 5e4 fluid particles.
     big = [s for s in sizes if s["particles"]["fluid"] >= 5e4 and "omp_efficiency" in s]
     for phase in ("operators", "ppe_assembly"):
-        # A phase too short to time (its difference of restarts <= 0) has no efficiency.
+        # A phase too short to time (a mean of 0) has no efficiency.
         timed = [s for s in big if s["omp_efficiency"].get(phase) is not None]
         if not timed:
             continue
@@ -750,13 +761,15 @@ def markdown(report: dict) -> str:
     L.append("- **method**: per size, `bfsph-preprocess` with "
              + ", ".join(f"`{s}`" for s in COMMON_SETS)
              + " (no output inside a run); a warm-up run of W steps; then, per thread count (1, all cores), "
-             "two `bfsph-solve --restart` runs from its checkpoint, `--max-steps 1` and `--max-steps 1+N`, "
-             f"under `/usr/bin/time -v`, each run {report.get('repeat', 1)} time(s), interleaved, "
-             "the fastest counting (noise on a shared VM only adds time). A restarted process times only its own steps (`run.h5` "
-             "/timing, /log); the difference of the two, divided by N, leaves out the warm-up, the "
-             "start-up and the first step of a process (which allocates and first touches every "
-             "buffer), and all thread counts and solvers time the same steps. Seconds per step = "
-             "Δ(wall − output) / N; "
+             "a `bfsph-solve --restart --max-steps 1+N` from its checkpoint "
+             f"under `/usr/bin/time -v`, run {report.get('repeat', 1)} time(s), "
+             "the fastest counting (noise on a shared VM only adds time). A process records each of its "
+             "steps' wall time and phase times (`run.h5` /timing/step_wall_seconds, "
+             "/timing/step_seconds); every figure per step is the mean over its steps 2 .. N+1, which "
+             "leaves out the warm-up, the start-up and the first step of a process (it allocates and "
+             "first touches every buffer, and costs up to twice a later step by an amount that varies "
+             "from run to run), and all thread counts and solvers time the same steps. Seconds per "
+             "step = mean(step wall − output); "
              "`other` = wall time outside the named phases (Δt choice, guards, logging). Particle counts "
              "include wall and dummy particles unless labelled fluid.\n")
 
@@ -819,12 +832,12 @@ def markdown(report: dict) -> str:
              f"measured ones on {p} threads, output amortised as above.\n")
 
     L.append("## PPE solvers\n")
-    L.append("The same N steps (1+N minus 1, restarted from the same warm-up checkpoint), "
+    L.append("The same N steps (steps 2 .. N+1 of a restart from the same warm-up checkpoint), "
              f"{p} threads, `--set ppe.solver=... --set ppe.tolerance=...`. Solvers: "
              + ", ".join(f"`{s}`" for s in report["solvers"]) + ". A `+key=value` solver is that "
              "solver with `ppe.key = value`; with `amg_reuse_steps = K` N is rounded up to a "
              "multiple of K, so that the measured steps hold their share of hierarchy builds "
-             "(the 1-step restart builds one; every K-th step after it builds the next).\n")
+             "(the restart's first step builds one; every K-th step after it builds the next).\n")
     L.append("| case | dx | fluid | solver | tolerance | ppe_solve s/step | PPE it/step (max) "
              "| max residual | s/step | peak RSS [MiB] |")
     L.append("|---|---|---|---|---|---|---|---|---|---|")
@@ -846,7 +859,7 @@ def markdown(report: dict) -> str:
         else:
             L.append(f"`{pr['command']}`: {pr['case']} dx = {fmt_dx(pr['dx'])} ({pr['fluid']} fluid), "
                      f"1+{pr['steps']} restarted steps, 1 thread; recording starts {pr['delay_ms']} ms in, "
-                     "half the duration of the 1-step restart, so most of the start-up is left "
+                     "half the measurement's time to the end of its first step, so most of the start-up is left "
                      "out but part of the first step may be in (approximate), and the closing "
                      "checkpoint is in; share of samples in self time. "
                      f"Full report: `{pr['report_file']}` (not committed).\n")
@@ -889,7 +902,7 @@ def main(argv=None) -> int:
     ap.add_argument("--tolerances", help="comma-separated ppe.tolerance values (default: 1e-8,1e-6)")
     ap.add_argument("--threads", type=int, default=os.cpu_count(), help="the 'all cores' count")
     ap.add_argument("--repeat", type=int, default=2,
-                    help="runs of each restart (1 and 1+N steps); the fastest counts (default 2)")
+                    help="runs of each restart (1+N steps); the fastest counts (default 2)")
     ap.add_argument("--profile", nargs="?", const="auto", default=None,
                     help="perf profile at case:dx (default: the size nearest 1e5 fluid particles)")
     ap.add_argument("--profile-top", type=int, default=15)

@@ -208,6 +208,7 @@ RunOutcome Solver::time_loop() {
             " at t = " + std::to_string(state_.time) + " s, step " + std::to_string(state_.step) +
             ", " + std::to_string(state_.particles.size()) + " particles, " +
             std::to_string(omp_get_max_threads()) + " threads");
+  timers_.start_steps();
   while (state_.time < end - 1e-12 * std::max(1.0, end)) {
     remember_restart_point();
     step();
@@ -259,6 +260,7 @@ void Solver::step() {
   choose_next_time_step(dt);
   check_for_blow_up(dt);
   step_log_.add(state_.step, state_.time, dt, last_ppe_.iterations, last_ppe_.residual);
+  timers_.end_step();
   const double elapsed = std::max(1e-9, wall_seconds() - wall_start_);
   progress_.update(state_.time, config_.time.end, state_.step, dt, last_ppe_.iterations,
                    static_cast<double>(state_.particles.size()) * steps_this_run_ / elapsed);
@@ -661,6 +663,11 @@ void Solver::finish(const std::string& status) {
   summary.peak_rss_bytes = peak_resident_bytes();
   summary.peak_rss_start_bytes = timers_.peak_at_start();
   summary.phase_peak_raise_bytes = timers_.peak_raises();
+  // A step that failed after it was counted (the blow-up guard) closes with what it took.
+  while (timers_.step_wall_seconds().size() < static_cast<std::size_t>(steps_this_run_))
+    timers_.end_step();
+  summary.phase_step_seconds = timers_.step_seconds();
+  summary.step_wall_seconds = timers_.step_wall_seconds();
   summary.log = step_log_;
   finish_run_file(options_.out_dir, summary);
   std::ostringstream os;

@@ -67,6 +67,21 @@ void PhaseTimers::add(std::string_view phase, double seconds) {
   seconds_[index(phase)] += seconds;
 }
 
+void PhaseTimers::start_steps() {
+  step_start_ = Clock::now();
+  seconds_at_step_end_ = seconds_;
+}
+
+void PhaseTimers::end_step() {
+  const auto now = Clock::now();
+  step_wall_seconds_.push_back(std::chrono::duration<double>(now - step_start_).count());
+  step_start_ = now;
+  for (std::size_t k = 0; k < phase_names.size(); ++k) {
+    step_seconds_[k].push_back(seconds_[k] - seconds_at_step_end_[k]);
+    seconds_at_step_end_[k] = seconds_[k];
+  }
+}
+
 double PhaseTimers::seconds(std::string_view phase) const {
   return seconds_[index(phase)];
 }

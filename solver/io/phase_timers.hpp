@@ -56,6 +56,17 @@ class PhaseTimers {
   std::vector<std::string> names() const;  // in phase_names order
   std::vector<double> seconds() const;     // same order as names()
 
+  // Per-step series. start_steps() marks the start of the first step; each end_step() closes one:
+  // every phase's step_seconds() gains the time the phase took since the last end_step() (or
+  // start_steps()), and step_wall_seconds() the wall time in between, phases or not. A benchmark
+  // can then leave out a process's first step (which allocates and first touches every buffer)
+  // from one run, instead of differencing two runs of which that step is the noisiest part.
+  void start_steps();
+  void end_step();
+  // Per phase (names() order), one entry per end_step().
+  const std::vector<std::vector<double>>& step_seconds() const { return step_seconds_; }
+  const std::vector<double>& step_wall_seconds() const { return step_wall_seconds_; }
+
   // From now on, `peak` (bytes, never decreasing, e.g. peak_resident_bytes) is read at the start
   // and end of every scope: a rise inside a scope is its phase's, a rise between scopes "other"'s.
   void track_peak(std::int64_t (*peak)());
@@ -71,6 +82,11 @@ class PhaseTimers {
   std::size_t innermost_open() const;  // the phase of the last scope still open, else "other"
   void close(std::uint64_t id);
   std::array<double, phase_names.size()> seconds_{};
+  std::array<double, phase_names.size()> seconds_at_step_end_{};
+  std::vector<std::vector<double>> step_seconds_ =
+      std::vector<std::vector<double>>(phase_names.size());
+  std::vector<double> step_wall_seconds_;
+  Clock::time_point step_start_ = Clock::now();
   std::int64_t (*peak_)() = nullptr;
   std::int64_t peak_at_start_ = 0, last_peak_ = 0;
   // The open scopes (id, phase), oldest first; scopes of the solver nest at most 2 deep.

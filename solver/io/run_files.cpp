@@ -202,6 +202,16 @@ void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
   require_per_phase(summary.phase_seconds.size(), "times");
   if (!summary.phase_peak_raise_bytes.empty())
     require_per_phase(summary.phase_peak_raise_bytes.size(), "peak raises");
+  const auto require_per_step = [&](std::size_t size) {
+    if (size != static_cast<std::size_t>(summary.process_steps))
+      throw RunError(path.string() + ": a per-step time series holds " + std::to_string(size) +
+                     " steps, the process took " + std::to_string(summary.process_steps));
+  };
+  if (!summary.phase_step_seconds.empty()) {
+    require_per_phase(summary.phase_step_seconds.size(), "per-step time series");
+    for (const auto& series : summary.phase_step_seconds) require_per_step(series.size());
+    require_per_step(summary.step_wall_seconds.size());
+  }
   const auto n = log.step.size();
   if (log.time.size() != n || log.dt.size() != n || log.ppe_iterations.size() != n ||
       log.ppe_residual.size() != n)
@@ -231,6 +241,10 @@ void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
     file.write("/timing/peak_rss_start_bytes", std::span<const std::int64_t>(peak_start));
     file.write("/timing/peak_raise_bytes",
                std::span<const std::int64_t>(summary.phase_peak_raise_bytes));
+    for (std::size_t k = 0; k < summary.phase_step_seconds.size(); ++k)
+      file.write("/timing/step_seconds/" + summary.phase_names[k], summary.phase_step_seconds[k]);
+    if (!summary.phase_step_seconds.empty())
+      file.write("/timing/step_wall_seconds", summary.step_wall_seconds);
     file.write("/log/step", log.step);
     file.write("/log/time", log.time);
     file.write("/log/dt", log.dt);

@@ -73,12 +73,15 @@ struct RunSummary {
   std::int64_t peak_rss_bytes = 0;        // this process's peak resident set (peak_resident_bytes)
   std::int64_t peak_rss_start_bytes = 0;  // that peak before the first step (case, state, buffers)
   std::vector<std::int64_t> phase_peak_raise_bytes;  // PhaseTimers::peak_raises(), by phase_names
+  std::vector<std::vector<double>> phase_step_seconds;  // PhaseTimers::step_seconds(), ditto
+  std::vector<double> step_wall_seconds;                // PhaseTimers::step_wall_seconds()
   StepLog log;
 };
 
 // Rewrites OUT/run.h5 (atomically) with what write_run_file put there plus attributes steps,
 // process_steps, process_threads, end_time, wall_seconds, status, /timing/{names (newline-joined
-// text), seconds, peak_rss_bytes, peak_rss_start_bytes, peak_raise_bytes (by name)} and
+// text), seconds, peak_rss_bytes, peak_rss_start_bytes, peak_raise_bytes (by name)},
+// /timing/step_seconds/<name> and /timing/step_wall_seconds (this process's steps, if given) and
 // /log/{step,time,dt,ppe_iterations,ppe_residual}. May be called more than once (e.g. at every
 // checkpoint): each call replaces the previous end-of-run data. Throws RunError if run.h5 is
 // missing or unreadable, or the summary's arrays disagree in length.

@@ -145,26 +145,30 @@ class Parsing(unittest.TestCase):
         with self.assertRaises(ValueError):
             bench.parse_solver_choices("[ppe]\n  alpha  (real)\n")
 
-    def test_difference_of_two_restarts(self):
-        def run(steps, wall, ph, dt, it):
-            return {"threads": 2, "steps": steps, "wall_seconds": wall, "phases": ph,
-                    "log_dt": dt, "log_ppe_iterations": it, "log_ppe_residual": [1e-9] * steps,
-                    "max_rss_bytes": 100 * steps, "process_seconds": wall + 1}
-        a = run(1, 5.0, {"neighbours": 1.0, "ppe_solve": 3.0, "output": 0.5}, [1e-4], [9])
-        b = run(3, 8.0, {"neighbours": 1.4, "ppe_solve": 5.0, "output": 0.6}, [1e-4, 0.01, 0.02],
-                [9, 2, 4])
-        d = bench.difference(a, b)
+    def test_later_steps_leave_out_the_first_step_of_the_process(self):
+        # 3 steps: the first (allocating) one is slow; the figures are the means of steps 2 and 3.
+        m = {"threads": 2, "steps": 3, "wall_seconds": 9.0, "process_seconds": 10.0,
+             "phases": {"neighbours": 1.4, "ppe_solve": 5.0, "output": 0.7},
+             "step_wall_seconds": [5.0, 1.0, 1.5],
+             "step_phase_seconds": {"neighbours": [1.0, 0.2, 0.2], "ppe_solve": [3.0, 0.6, 1.0],
+                                    "output": [0.0, 0.0, 0.1]},
+             "log_dt": [1e-4, 0.01, 0.02], "log_ppe_iterations": [9, 2, 4],
+             "log_ppe_residual": [1e-9] * 3, "max_rss_bytes": 300}
+        d = bench.later_steps(m)
         self.assertEqual(d["steps"], 2)
         self.assertAlmostEqual(d["phases_per_step"]["neighbours"], 0.2)
-        self.assertAlmostEqual(d["phases_per_step"]["ppe_solve"], 1.0)
-        self.assertAlmostEqual(d["seconds_per_step"], ((8.0 - 0.6) - (5.0 - 0.5)) / 2)
-        # unattributed: b 8 - 7 = 1.0, a 5 - 4.5 = 0.5
-        self.assertAlmostEqual(d["phases_per_step"]["other"], 0.25)
-        self.assertAlmostEqual(d["dt_mean"], 0.015)  # b's steps after the first
+        self.assertAlmostEqual(d["phases_per_step"]["ppe_solve"], 0.8)
+        self.assertAlmostEqual(d["phases_per_step"]["output"], 0.05)
+        self.assertAlmostEqual(d["seconds_per_step"], ((1.0 - 0.0) + (1.5 - 0.1)) / 2)
+        # outside the named phases: step 2 1.0 - 0.8 = 0.2, step 3 1.5 - 1.3 = 0.2
+        self.assertAlmostEqual(d["phases_per_step"]["other"], 0.2)
+        self.assertAlmostEqual(d["checkpoint_seconds"], 0.6)  # the output after the last step
+        self.assertAlmostEqual(d["first_steps_process_seconds"], 7.5)
+        self.assertAlmostEqual(d["dt_mean"], 0.015)
         self.assertEqual((d["ppe_iterations_mean"], d["ppe_iterations_max"]), (3.0, 4))
         self.assertEqual(d["max_rss_bytes"], 300)
         with self.assertRaises(ValueError):
-            bench.difference(b, a)
+            bench.later_steps(dict(m, step_wall_seconds=[5.0]))
 
     def test_memory_table_splits_the_peak_by_phase(self):
         run1 = {"peak_rss_start_bytes": 1000 * 10, "peak_raise_bytes": {"neighbours": 400 * 10,
@@ -180,9 +184,16 @@ class Parsing(unittest.TestCase):
         self.assertEqual(bench.memory_table({"sizes": []}), [])
 
     def test_fastest_of_repeated_runs(self):
-        runs = [{"wall_seconds": 5.0, "phases": {"output": 0.5}, "tag": "slow"},
-                {"wall_seconds": 4.8, "phases": {"output": 1.0}, "tag": "fast"},  # 3.8 s compute
-                {"wall_seconds": 4.9, "phases": {}, "tag": "mid"}]
+        def run(tag, wall, output):
+            return {"tag": tag, "threads": 1, "process_seconds": sum(wall) + 1,
+                    "wall_seconds": sum(wall), "phases": {},
+                    "step_wall_seconds": wall, "step_phase_seconds": {"output": output},
+                    "log_dt": [0.01] * 3, "log_ppe_iterations": [1] * 3,
+                    "log_ppe_residual": [0.0] * 3}
+        # The first step does not count: "slow" is fastest overall but slowest after it.
+        runs = [run("slow", [1.0, 2.0, 2.0], [0, 0, 0]),
+                run("fast", [9.0, 2.0, 2.5], [0, 0.5, 1.0]),  # 1.5 + 1.5 s compute
+                run("mid", [3.0, 1.6, 1.6], [0, 0, 0])]
         self.assertEqual(bench.fastest(runs)["tag"], "fast")
 
     def test_sizes_argument(self):

@@ -30,6 +30,41 @@ TEST(PhaseTimers, ScopesAccumulate) {
                    timers.seconds("ppe_solve") + timers.seconds("neighbours"));
 }
 
+TEST(PhaseTimers, EndStepRecordsWhatEachPhaseTookInThatStep) {
+  PhaseTimers timers;
+  timers.add("operators", 2.0);
+  timers.start_steps();  // what came before is in the totals, in no step
+  timers.add("operators", 2.0);
+  timers.add("output", 0.5);
+  timers.end_step();
+  {
+    auto t = timers.scope("operators");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    t.stop();
+    timers.add("operators", 3.0);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));  // in no phase, in the step's wall
+  timers.end_step();
+  timers.add("ppe_solve", 1.0);  // after the last step: in the totals, in no step
+  const auto& steps = timers.step_seconds();
+  ASSERT_EQ(steps.size(), PhaseTimers::phase_names.size());
+  for (const auto& series : steps) ASSERT_EQ(series.size(), 2u);
+  EXPECT_EQ(steps[1][0], 2.0);  // operators
+  EXPECT_GE(steps[1][1], 3.005);
+  EXPECT_LT(steps[1][1], 4.0);
+  EXPECT_EQ(steps[5], (std::vector<double>{0.5, 0.0}));  // output
+  EXPECT_EQ(steps[3], (std::vector<double>{0.0, 0.0}));  // ppe_solve
+  EXPECT_EQ(timers.seconds("ppe_solve"), 1.0);
+  EXPECT_DOUBLE_EQ(timers.seconds("operators"), 4.0 + steps[1][1]);
+  // The wall time of a step is the clock's, not the phases' (add() takes no time).
+  const auto& wall = timers.step_wall_seconds();
+  ASSERT_EQ(wall.size(), 2u);
+  EXPECT_GE(wall[0], 0.0);
+  EXPECT_LT(wall[0], 0.5);
+  EXPECT_GE(wall[1], 0.010);
+  EXPECT_GE(wall[1], steps[1][1] - 3.0 + 0.005);
+}
+
 TEST(PhaseTimers, StopEndsAScopeOnce) {
   PhaseTimers timers;
   auto t = timers.scope("shifting");

@@ -386,6 +386,8 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   summary.peak_rss_bytes = peak_resident_bytes();
   summary.peak_rss_start_bytes = summary.peak_rss_bytes - 300;
   summary.phase_peak_raise_bytes = {100, 200};
+  summary.phase_step_seconds = {{0.125, 0.125}, {0.5, 0.5}};
+  summary.step_wall_seconds = {0.75, 0.625};
   finish_run_file(dir.path(), summary);
   EXPECT_TRUE(temporary_files(dir.path()).empty());
 
@@ -412,6 +414,9 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   EXPECT_EQ(f.read_int64("/timing/peak_rss_start_bytes"),
             std::vector<std::int64_t>{summary.peak_rss_bytes - 300});
   EXPECT_EQ(f.read_int64("/timing/peak_raise_bytes"), (std::vector<std::int64_t>{100, 200}));
+  EXPECT_EQ(f.read_doubles("/timing/step_seconds/neighbours"), (std::vector<double>{0.125, 0.125}));
+  EXPECT_EQ(f.read_doubles("/timing/step_seconds/ppe_solve"), (std::vector<double>{0.5, 0.5}));
+  EXPECT_EQ(f.read_doubles("/timing/step_wall_seconds"), (std::vector<double>{0.75, 0.625}));
   EXPECT_EQ(f.read_int64("/log/step"), summary.log.step);
   EXPECT_EQ(f.read_doubles("/log/time"), summary.log.time);
   EXPECT_EQ(f.read_doubles("/log/dt"), summary.log.dt);
@@ -428,6 +433,15 @@ TEST(RunFile, FinishWithoutStartOrWithBadSummaryIsARunError) {
   summary.phase_names = {"other"};
   EXPECT_THROW(finish_run_file(dir.path(), summary), RunError);
   summary.phase_seconds = {1.0};
+  summary.process_steps = 2;
+  summary.phase_step_seconds = {{0.5}};  // one step's times for a process of two
+  summary.step_wall_seconds = {0.5, 0.5};
+  EXPECT_THROW(finish_run_file(dir.path(), summary), RunError);
+  summary.phase_step_seconds = {{0.5, 0.5}};
+  summary.step_wall_seconds = {0.5};
+  EXPECT_THROW(finish_run_file(dir.path(), summary), RunError);
+  summary.step_wall_seconds = {};
+  summary.phase_step_seconds = {};
   summary.log.step.push_back(1);
   EXPECT_THROW(finish_run_file(dir.path(), summary), RunError);
   // The failed calls left the start file as it was.

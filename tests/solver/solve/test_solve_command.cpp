@@ -23,6 +23,7 @@
 
 #include "bfsph/case_file.hpp"
 #include "bfsph/h5_file.hpp"
+#include "io/phase_timers.hpp"
 #include "io/run_files.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
@@ -496,6 +497,10 @@ void expect_failed_run(const fs::path& out, const Run& r, const std::string& cau
                                                      << r.output;
   EXPECT_EQ(run_status(out).rfind("failed", 0), 0u) << run_status(out);
   EXPECT_NE(run_status(out).find(cause), std::string::npos) << run_status(out);
+  // The per-step timers hold every step the process counted, the failing one included.
+  const auto run = H5File::open_read(run_file_path(out));
+  EXPECT_EQ(static_cast<std::int64_t>(run.read_doubles("/timing/step_wall_seconds").size()),
+            run.attribute_int("/", "process_steps"));
   const auto snaps = read_all_snapshots(out);
   EXPECT_GE(snaps.size(), 1u);
   expect_no_temporary_files(out);
@@ -635,6 +640,38 @@ TEST(SolveCommand, RunFileRecordsTheThreadsAndStepsOfItsOwnProcess) {
   EXPECT_EQ(run.attribute_int("/", "process_threads"), 1);
   EXPECT_EQ(run.attribute_int("/", "steps"), 8);  // --max-steps counts this process's steps
   EXPECT_EQ(run.attribute_int("/", "process_steps"), 5);
+  // Each phase's time, step by step, for this process's steps; they add up to its total but for
+  // the output after the last step (the final checkpoint).
+  const auto totals = run.read_doubles("/timing/seconds");
+  std::size_t k = 0;
+  for (const auto& phase : PhaseTimers::phase_names) {
+    const auto series = run.read_doubles("/timing/step_seconds/" + std::string(phase));
+    ASSERT_EQ(series.size(), 5u) << phase;
+    double sum = 0;
+    for (const double s : series) {
+      EXPECT_GE(s, 0.0) << phase;
+      sum += s;
+    }
+    if (phase != "output")
+      EXPECT_NEAR(sum, totals[k], 1e-12 * (1 + totals[k])) << phase;
+    else
+      EXPECT_LE(sum, totals[k]);
+    ++k;
+  }
+  const auto operators = run.read_doubles("/timing/step_seconds/operators");
+  EXPECT_GT(*std::min_element(operators.begin(), operators.end()), 0.0);
+  // A step's wall time holds its phases (they do not overlap) and stays within the process's.
+  const auto wall = run.read_doubles("/timing/step_wall_seconds");
+  ASSERT_EQ(wall.size(), 5u);
+  double wall_sum = 0;
+  for (std::size_t s = 0; s < wall.size(); ++s) {
+    double phases = 0;
+    for (const auto& phase : PhaseTimers::phase_names)
+      phases += run.read_doubles("/timing/step_seconds/" + std::string(phase))[s];
+    EXPECT_GE(wall[s], phases * (1 - 1e-9)) << s;
+    wall_sum += wall[s];
+  }
+  EXPECT_LE(wall_sum, run.attribute_double("/", "wall_seconds"));
 }
 
 TEST(SolveCommand, MultigridRunsKeepOpenMpiSessionStateToThemselves) {

@@ -733,6 +733,105 @@ def memory_table(report: dict) -> list:
     return L
 
 
+def real_runs(runs_dir: Path, case: str = "cadam_bump", dx: float = 0.02) -> list:
+    """The completed validation runs of case at dx under runs_dir (`make case` / `make cases`
+    folders), each made in one process (so that its run.h5 timing covers the whole run): steps,
+    wall time, threads, phase totals, mean PPE iterations, and the settings that change the step
+    count (time.cfl, physics.friction) from the resolved case."""
+    import h5py
+    import numpy as np
+    out = []
+    for d in sorted(runs_dir.glob(f"{case}-{fmt_dx(dx)}*")):
+        f_run = d / "run.h5"
+        if not f_run.is_file():
+            continue
+        try:
+            with h5py.File(f_run, "r") as f:
+                status = f.attrs.get("status", b"")
+                status = status.decode() if isinstance(status, bytes) else str(status)
+                steps, part = int(f.attrs.get("steps", 0)), int(f.attrs.get("process_steps", -1))
+                if status != "completed" or steps != part:
+                    continue
+                names = f["timing/names"][()]
+                names = names.decode() if isinstance(names, bytes) else str(names)
+                text = f["case"][()]
+                text = text.decode() if isinstance(text, bytes) else str(text)
+                c = tomllib.loads(text)
+                it = np.asarray(f["log/ppe_iterations"][()], dtype=float)
+                out.append({
+                    "folder": d.name, "steps": steps, "end_time": float(f.attrs["end_time"]),
+                    "wall_seconds": float(f.attrs["wall_seconds"]),
+                    "threads": int(f.attrs.get("process_threads", f.attrs.get("threads", 0))),
+                    "phases": phase_seconds(names, f["timing/seconds"][()]),
+                    "ppe_iterations_mean": float(it.mean()) if it.size else float("nan"),
+                    "cfl": float(c.get("time", {}).get("cfl", float("nan"))),
+                    "friction": str(c.get("physics", {}).get("friction", "?")),
+                })
+        except (OSError, KeyError, tomllib.TOMLDecodeError):
+            continue
+    return out
+
+
+def bounds(report: dict) -> list:
+    """For each target not met, the measured profile that bounds it (issue #6: "or, for any that
+    is not, the measured profile that explains what bounds it")."""
+    L = []
+    unmet = [t["target"] for t in report.get("targets", []) if not t["met"]]
+    sizes = report["sizes"]
+    p = str(report["threads_all"])
+    if any(t.startswith("peak memory") for t in unmet):
+        split = [s for s in sizes if "peak_raise_bytes" in s["runs"].get("1", {})]
+        if split:
+            s = max(split, key=lambda s: s["particles"]["total"])
+            m, n = s["runs"]["1"], s["particles"]["total"]
+            r = m["peak_raise_bytes"]
+            pairs = r.get("neighbours", 0) + r.get("operators", 0)
+            ppe = r.get("ppe_assembly", 0) + r.get("ppe_solve", 0)
+            L.append(f"- **Peak memory** ({s['case']} dx = {fmt_dx(s['dx'])}, {n} particles, 1 thread; "
+                     "the split above): before the first step "
+                     f"{m['peak_rss_start_bytes'] / n:.0f} B per particle (program, libraries, case, "
+                     f"checkpoint read buffers, particle fields); the neighbour list and the operators' "
+                     f"per-pair weights {pairs / n:.0f} B; the PPE — its matrix and the multigrid "
+                     f"hierarchy built from it — {ppe / n:.0f} B, {100 * ppe / n / 1024:.0f} % of the "
+                     "1 KiB target by itself. With every operator weight stored per pair (about 28 "
+                     "neighbours a particle at a 3 dx support) and an assembled PPE, the target is "
+                     "out of reach: it needs weights recomputed in each operator application and a "
+                     "matrix-free pressure solve.")
+    cad_runs = report.get("real_runs", [])
+    if any("CADAM" in t for t in unmet) and cad_runs:
+        cad = [s for s in sizes if s["case"] == "cadam_bump" and abs(s["dx"] - 0.02) < 1e-12]
+        speedup = None
+        if cad and "1" in cad[0]["runs"] and p in cad[0]["runs"]:
+            speedup = cad[0]["runs"]["1"]["seconds_per_step"] / cad[0]["runs"][p]["seconds_per_step"]
+        L.append("- **The 40 s CADAM run at dx = 0.02**, measured whole (`make case` / `make cases` "
+                 "folders in `runs/`, each run in one process; its run.h5 /timing):\n")
+        L.append("| run | time.cfl | friction | threads | steps | wall [min] | s/step | PPE it/step | "
+                 + " | ".join(COMPUTE_PHASES + ["output"]) + " | s/step needed for 10 min | factor |")
+        L.append("|---|---|---|---|---|---|---|---|" + "---|" * (len(COMPUTE_PHASES) + 1) + "---|---|")
+        for r in cad_runs:
+            sps = r["wall_seconds"] / r["steps"]
+            need = 600 / r["steps"]
+            named = sum(v for k, v in r["phases"].items() if k != "other")
+            ph = dict(r["phases"], other=max(0.0, r["wall_seconds"] - named))
+            L.append(f"| `{r['folder']}` | {r['cfl']:g} | {r['friction']} | {r['threads']} | "
+                     f"{r['steps']} | {r['wall_seconds'] / 60:.0f} | {sps:.3g} | "
+                     f"{r['ppe_iterations_mean']:.1f} | "
+                     + " | ".join(f"{100 * ph.get(k, 0) / r['wall_seconds']:.0f} %"
+                                  for k in COMPUTE_PHASES + ["output"])
+                     + f" | {need:.3g} | {sps / need:.1f} |")
+        extra = ""
+        if speedup:
+            extra = (f" The second core shortens this size's step {speedup:.2f}-fold in the scaling "
+                     f"table (1 against {p} threads), which leaves a factor of "
+                     f"{min(r['wall_seconds'] / r['steps'] / (600 / r['steps']) for r in cad_runs) / speedup:.1f}"
+                     " for the fastest of these runs.")
+        L.append("\n  The step count is set by the CFL limit at the bore's speed and the step's cost "
+                 "by the phases above (per step and per particle level with the bench's; the real "
+                 "run's steps cost more than the bench's early ones: more PPE iterations in the bore "
+                 "and more neighbours where it compresses)." + extra + "\n")
+    return L
+
+
 def markdown(report: dict) -> str:
     mi, gi, p = report["machine"], report["git"], str(report["threads_all"])
     L = []
@@ -830,6 +929,11 @@ def markdown(report: dict) -> str:
              "(early, acceleration-limited) steps, and the CFL limit `time.cfl · dx / (2 √(g H0))` at the "
              "ideal dam-break front speed, H0 the deepest water at t = 0; seconds per step are the "
              f"measured ones on {p} threads, output amortised as above.\n")
+    why = bounds(report)
+    if why:
+        L.append("### What bounds the targets not met\n")
+        L += why
+        L.append("")
 
     L.append("## PPE solvers\n")
     L.append("The same N steps (steps 2 .. N+1 of a restart from the same warm-up checkpoint), "
@@ -1024,6 +1128,7 @@ def main(argv=None) -> int:
             c, d = args.profile.split(":")
             target = by_key[(c, round(float(d), 12))]
         report["profile"] = profile(args, target, args.threads)
+    report["real_runs"] = real_runs(ROOT / "runs")
     report["targets"] = targets(report)
     report["machine"]["load_average_end"] = list(os.getloadavg())
     report["finished_utc"] = utc_now()

@@ -77,8 +77,8 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
     cell_zeta_[slot] = zeta[i];
   }
 
-  // Visits the candidates of i (3×3 cells, in cell order) and calls f(j, xi_ij, zeta_ij, r2).
-  const auto for_each_neighbour = [&](std::size_t i, auto&& f) {
+  // Visits the candidates of i (3×3 cells, in cell order) and calls f(slot, dx, dz) for each.
+  const auto for_each_candidate = [&](std::size_t i, auto&& f) {
     const std::size_t c = cell_of_[i];
     const std::size_t cx = c % nx, cz = c / nx;
     const double x_i = xi[i], z_i = zeta[i];
@@ -86,22 +86,21 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
       const std::size_t row = bz * nx;
       const std::size_t first = cell_start_[row + (cx > 0 ? cx - 1 : 0)];
       const std::size_t last = cell_start_[row + std::min(cx + 1, nx - 1) + 1];
-      for (std::size_t s = first; s < last; ++s) {
-        const double dx = cell_xi_[s] - x_i, dz = cell_zeta_[s] - z_i;
-        const double r2 = dx * dx + dz * dz;
-        if (r2 < cutoff2 && static_cast<std::size_t>(cell_particle_[s]) != i)
-          f(cell_particle_[s], dx, dz, r2);
-      }
+      for (std::size_t s = first; s < last; ++s) f(s, cell_xi_[s] - x_i, cell_zeta_[s] - z_i);
     }
   };
 
+  // Both passes go without a branch on the support test: in a disordered flow whether a
+  // candidate is inside is a coin toss for the branch predictor (CADAM at t = 40 s: the build
+  // took 2.7 times as long as on the initial lattice, with the same candidates per particle).
   const auto ni = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < ni; ++ii) {
     std::size_t k = 0;
-    for_each_neighbour(static_cast<std::size_t>(ii),
-                       [&](std::int32_t, double, double, double) { ++k; });
-    offsets_[ii + 1] = k;  // the count; the prefix sum below turns it into an offset
+    for_each_candidate(static_cast<std::size_t>(ii), [&](std::size_t, double dx, double dz) {
+      k += static_cast<std::size_t>(dx * dx + dz * dz < cutoff2);
+    });
+    offsets_[ii + 1] = k - 1;  // less i itself (r = 0); the prefix sum below makes it an offset
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
 
@@ -113,15 +112,26 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
   const Kernel kernel = kernel_;
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < ni; ++ii) {
-    std::size_t k = offsets_[ii];
-    for_each_neighbour(static_cast<std::size_t>(ii),
-                       [&](std::int32_t j, double dx, double dz, double) {
-                         neighbours_[k] = j;
-                         const auto dw = kernel.gradient_ij(dx, dz);
-                         dw_xi_ij_[k] = dw[0];
-                         dw_zeta_ij_[k] = dw[1];
-                         ++k;
-                       });
+    const auto i = static_cast<std::size_t>(ii);
+    const std::size_t begin = offsets_[i], len = offsets_[i + 1] - begin;
+    // Every candidate is written to the row's next free slot, which only a neighbour claims; once
+    // the row is full the rest go to a sink (a select, not a branch).
+    std::int32_t sink = 0;
+    std::size_t k = 0;
+    for_each_candidate(i, [&](std::size_t s, double dx, double dz) {
+      const std::int32_t j = cell_particle_[s];
+      std::int32_t* slot = k < len ? &neighbours_[begin + k] : &sink;
+      *slot = j;
+      k += static_cast<std::size_t>((dx * dx + dz * dz < cutoff2) &
+                                    (j != static_cast<std::int32_t>(i)));
+    });
+    const double x_i = xi[i], z_i = zeta[i];
+    for (std::size_t q = begin; q < begin + len; ++q) {
+      const auto j = static_cast<std::size_t>(neighbours_[q]);
+      const auto dw = kernel.gradient_ij(xi[j] - x_i, zeta[j] - z_i);
+      dw_xi_ij_[q] = dw[0];
+      dw_zeta_ij_[q] = dw[1];
+    }
   }
 }
 

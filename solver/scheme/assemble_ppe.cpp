@@ -21,6 +21,39 @@ double relaxed_deficit(const operators::NeighbourList& nl, const PpeInputs& in, 
   return deficit;
 }
 
+// Sorts a row by column (factorisations expect ordered indices; the columns are distinct). An
+// entry's place is the number of columns below its own: counting them has no branch, where an
+// insertion sort mispredicts at nearly every step on the rows of a disordered flow (CADAM at
+// t = 40 s: the assembly took 3.3 times as long as on the initial lattice).
+void sort_row(int* inner, double* values, std::size_t len) {
+  constexpr std::size_t ranked = 256;
+  if (len <= ranked) {
+    int cols[ranked];
+    double vals[ranked];
+    std::copy(inner, inner + len, cols);
+    std::copy(values, values + len, vals);
+    for (std::size_t e = 0; e < len; ++e) {
+      const int col = cols[e];
+      int place = 0;  // an int, as the columns are, so that the count vectorises
+      for (std::size_t f = 0; f < len; ++f) place += static_cast<int>(cols[f] < col);
+      inner[place] = col;
+      values[place] = vals[e];
+    }
+    return;
+  }
+  for (std::size_t e = 1; e < len; ++e) {  // a row this long is rare: insertion sort
+    const int col = inner[e];
+    const double val = values[e];
+    std::size_t f = e;
+    for (; f > 0 && inner[f - 1] > col; --f) {
+      inner[f] = inner[f - 1];
+      values[f] = values[f - 1];
+    }
+    inner[f] = col;
+    values[f] = val;
+  }
+}
+
 }  // namespace
 
 std::size_t assemble_ppe(const operators::NeighbourList& nl, std::span<const double> laplacian_ij,
@@ -79,18 +112,7 @@ std::size_t assemble_ppe(const operators::NeighbourList& nl, std::span<const dou
     values[pos] = dirichlet || !fluid ? 1.0 : diagonal;
     const std::size_t len = pos - row + 1;
     for (std::size_t e = 0; e < len; ++e) values[row + e] *= scale;
-    // Insertion sort by column (rows hold ~30 entries): factorisations expect ordered indices.
-    for (std::size_t e = 1; e < len; ++e) {
-      const int col = inner[row + e];
-      const double val = values[row + e];
-      std::size_t f = e;
-      for (; f > 0 && inner[row + f - 1] > col; --f) {
-        inner[row + f] = inner[row + f - 1];
-        values[row + f] = values[row + f - 1];
-      }
-      inner[row + f] = col;
-      values[row + f] = val;
-    }
+    sort_row(inner + row, values + row, len);
     const auto r = static_cast<Eigen::Index>(i);
     if (fluid && dirichlet)
       rhs[r] = in.surface_pressure[i];

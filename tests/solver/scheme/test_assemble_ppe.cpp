@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "operators/morris_laplacian.hpp"
@@ -249,6 +250,72 @@ TEST(AssemblePpeFallback, NonEllipticRowTakesTheMorrisWeights) {
   EXPECT_NEAR(coefficient(a, r, r), 1.0, 1e-14);
   EXPECT_NEAR(rhs[r], p.rho / p.dt * p.divergence[i] / diagonal,
               1e-12 * std::abs(p.rho / p.dt * p.divergence[i] / diagonal));
+}
+
+// Rows are sorted by column whatever order the neighbours come in, and every value stays with its
+// column: a disordered cloud (the rows of a mixed flow) with a clump whose rows are longer than
+// the branch-free sort takes (256), and weights that name their pair.
+TEST(AssemblePpeSort, EveryValueFollowsItsColumnOnADisorderedCloud) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> xi, zeta;
+  for (int k = 0; k < 600; ++k) {
+    xi.push_back(unit(rng));
+    zeta.push_back(unit(rng));
+  }
+  for (int k = 0; k < 300; ++k) {  // every one a neighbour of the 299 others
+    xi.push_back(0.5 + 0.01 * unit(rng));
+    zeta.push_back(0.5 + 0.01 * unit(rng));
+  }
+  std::vector<std::size_t> order(xi.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::shuffle(order.begin(), order.end(), rng);
+  std::vector<double> x(xi.size()), z(xi.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    x[k] = xi[order[k]];
+    z[k] = zeta[order[k]];
+  }
+  const auto n = x.size();
+  operators::NeighbourList nl(operators::Kernel::from_spacing(0.05));
+  nl.build(x, z);
+  const std::vector<std::int32_t> kind(n, 0), surface(n, 0);
+  WallExtrapolation walls;
+  wall_extrapolation(nl, kind, walls);
+  const auto weight = [](std::size_t i, std::int32_t j) {
+    return 1.0 + 1e-3 * static_cast<double>(j) + 1e-6 * static_cast<double>(i);
+  };
+  std::vector<double> lap(nl.pair_count());
+  std::size_t long_rows = 0, short_rows = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) lap[k] = weight(i, nl.neighbours()[k]);
+    (nl.end(i) - nl.begin(i) + 1 > 256 ? long_rows : short_rows) += 1;
+  }
+  ASSERT_GE(long_rows, 1u);
+  ASSERT_GE(short_rows, 1u);
+  const std::vector<double> zero(n, 0.0), one(n, 1.0);
+  const PpeInputs in{kind, surface, zero, zero, one, one, 1000.0, 0.0, 1e-3};
+  SparseMatrix a;
+  Eigen::VectorXd rhs;
+  assemble_ppe(nl, lap, walls, in, a, rhs);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    double diagonal = 0;
+    std::vector<int> expected{static_cast<int>(i)};
+    for (std::size_t k = nl.begin(i); k < nl.end(i); ++k) {
+      diagonal -= lap[k];
+      expected.push_back(nl.neighbours()[k]);
+    }
+    std::sort(expected.begin(), expected.end());
+    std::vector<int> cols;
+    for (SparseMatrix::InnerIterator it(a, r); it; ++it) {
+      cols.push_back(static_cast<int>(it.col()));
+      const double want =
+          it.col() == r ? 1.0 : weight(i, static_cast<std::int32_t>(it.col())) / diagonal;
+      ASSERT_NEAR(it.value(), want, 1e-15 * std::abs(want))
+          << "row " << i << " column " << it.col();
+    }
+    ASSERT_EQ(cols, expected) << "row " << i;
+  }
 }
 
 }  // namespace

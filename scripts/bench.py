@@ -758,8 +758,10 @@ def real_runs(runs_dir: Path, case: str = "cadam_bump", dx: float = 0.02) -> lis
                 text = text.decode() if isinstance(text, bytes) else str(text)
                 c = tomllib.loads(text)
                 it = np.asarray(f["log/ppe_iterations"][()], dtype=float)
+                started = f.attrs.get("started", b"?")
                 out.append({
-                    "folder": d.name, "steps": steps, "end_time": float(f.attrs["end_time"]),
+                    "folder": d.name, "started": started.decode() if isinstance(started, bytes)
+                    else str(started), "steps": steps, "end_time": float(f.attrs["end_time"]),
                     "wall_seconds": float(f.attrs["wall_seconds"]),
                     "threads": int(f.attrs.get("process_threads", f.attrs.get("threads", 0))),
                     "phases": phase_seconds(names, f["timing/seconds"][()]),
@@ -805,30 +807,36 @@ def bounds(report: dict) -> list:
             speedup = cad[0]["runs"]["1"]["seconds_per_step"] / cad[0]["runs"][p]["seconds_per_step"]
         L.append("- **The 40 s CADAM run at dx = 0.02**, measured whole (`make case` / `make cases` "
                  "folders in `runs/`, each run in one process; its run.h5 /timing):\n")
-        L.append("| run | time.cfl | friction | threads | steps | wall [min] | s/step | PPE it/step | "
-                 + " | ".join(COMPUTE_PHASES + ["output"]) + " | s/step needed for 10 min | factor |")
-        L.append("|---|---|---|---|---|---|---|---|" + "---|" * (len(COMPUTE_PHASES) + 1) + "---|---|")
+        L.append("| run | started | time.cfl | friction | threads | steps | wall [min] | s/step | PPE it/step | "
+                 + " | ".join(COMPUTE_PHASES + ["output"]) + " | s/step needed for 10 min | factor "
+                 f"| factor on {p} threads |")
+        L.append("|---|---|---|---|---|---|---|---|---|" + "---|" * (len(COMPUTE_PHASES) + 1) + "---|---|---|")
+        def on_all(r, factor):
+            if r["threads"] == int(p):
+                return f"{factor:.1f}"
+            return f"*{factor / speedup:.1f}*" if speedup and r["threads"] == 1 else "–"
+
         for r in cad_runs:
             sps = r["wall_seconds"] / r["steps"]
             need = 600 / r["steps"]
             named = sum(v for k, v in r["phases"].items() if k != "other")
             ph = dict(r["phases"], other=max(0.0, r["wall_seconds"] - named))
-            L.append(f"| `{r['folder']}` | {r['cfl']:g} | {r['friction']} | {r['threads']} | "
+            L.append(f"| `{r['folder']}` | {r['started'][:16]} | {r['cfl']:g} | {r['friction']} | {r['threads']} | "
                      f"{r['steps']} | {r['wall_seconds'] / 60:.0f} | {sps:.3g} | "
                      f"{r['ppe_iterations_mean']:.1f} | "
                      + " | ".join(f"{100 * ph.get(k, 0) / r['wall_seconds']:.0f} %"
                                   for k in COMPUTE_PHASES + ["output"])
-                     + f" | {need:.3g} | {sps / need:.1f} |")
+                     + f" | {need:.3g} | {sps / need:.1f} | {on_all(r, sps / need)} |")
         extra = ""
         if speedup:
-            extra = (f" The second core shortens this size's step {speedup:.2f}-fold in the scaling "
-                     f"table (1 against {p} threads), which leaves a factor of "
-                     f"{min(r['wall_seconds'] / r['steps'] / (600 / r['steps']) for r in cad_runs) / speedup:.1f}"
-                     " for the fastest of these runs.")
-        L.append("\n  The step count is set by the CFL limit at the bore's speed and the step's cost "
-                 "by the phases above (per step and per particle level with the bench's; the real "
-                 "run's steps cost more than the bench's early ones: more PPE iterations in the bore "
-                 "and more neighbours where it compresses)." + extra + "\n")
+            extra = (f" A 1-thread run's factor on {p} threads (*projected*) divides by this size's "
+                     f"speed-up in the scaling table, {speedup:.2f} (1 against {p} threads).")
+        L.append("\n  The step count is set by the CFL limit at the bore's speed (`time.cfl`), the "
+                 "step's cost by the phases above. A run's steps cost more than the bench's, which "
+                 "are its first: the bore needs more PPE iterations (the bench's window: 5–6), and "
+                 "in a mixed flow the neighbours of a particle sit far apart in memory, so every "
+                 "gather is slower than on the initial lattice. A run records the commit of neither "
+                 "binary nor tree; its start time says which code made it (README)." + extra + "\n")
     return L
 
 

@@ -227,5 +227,61 @@ class Targets(unittest.TestCase):
         self.assertTrue(omp[0]["met"])
 
 
+
+class Bounds(unittest.TestCase):
+    def test_real_runs_are_the_completed_runs_of_one_process(self):
+        import tempfile
+        import h5py
+        with tempfile.TemporaryDirectory() as tmp:
+            root = Path(tmp)
+
+            def make(folder, status, steps, process_steps):
+                (root / folder).mkdir()
+                with h5py.File(root / folder / "run.h5", "w") as f:
+                    f.attrs.update(status=status, steps=steps, process_steps=process_steps,
+                                   end_time=40.0, wall_seconds=600.0, process_threads=2,
+                                   started="2026-12-22T05:24:00Z")
+                    f["timing/names"] = "neighbours\nppe_solve\nother"
+                    f["timing/seconds"] = [60.0, 300.0, 0.0]
+                    f["case"] = '[time]\ncfl = 0.3\n[physics]\nfriction = "manning"\n'
+                    f["log/ppe_iterations"] = [6, 8]
+            make("cadam_bump-0.02-manning-cfl0.3", "completed", 30000, 30000)
+            make("cadam_bump-0.02-parts", "completed", 30000, 1000)  # a restarted last part
+            make("cadam_bump-0.02-stopped", "interrupted", 3000, 3000)
+            make("cadam_bump-0.04", "completed", 9000, 9000)  # another dx
+            runs = bench.real_runs(root)
+        self.assertEqual([r["folder"] for r in runs], ["cadam_bump-0.02-manning-cfl0.3"])
+        r = runs[0]
+        self.assertEqual((r["steps"], r["threads"], r["cfl"], r["friction"]), (30000, 2, 0.3, "manning"))
+        self.assertEqual(r["phases"]["ppe_solve"], 300.0)
+        self.assertEqual(r["ppe_iterations_mean"], 7.0)
+
+    def test_each_unmet_target_gets_its_profile(self):
+        big = fake_size("bench_basin", 0.01, 987500, 1000000, 2.7, 1.9, 2.6e9)
+        big["runs"]["1"].update(peak_rss_start_bytes=900e6,
+                                peak_raise_bytes={"neighbours": 240e6, "operators": 400e6,
+                                                  "ppe_assembly": 330e6, "ppe_solve": 730e6})
+        cad = fake_size("cadam_bump", 0.02, 32244, 38412, 0.1, 0.064, 1e8)
+        real = {"folder": "cadam_bump-0.02-manning", "started": "2026-12-22T02:23:00Z", "cfl": 0.2,
+                "friction": "manning", "threads": 1, "steps": 36000, "wall_seconds": 7200.0,
+                "ppe_iterations_mean": 8.0, "phases": {"neighbours": 1000.0, "ppe_solve": 3000.0}}
+        report = {"sizes": [cad, big], "threads_all": 2, "real_runs": [real],
+                  "targets": [{"target": "peak memory < 1 KiB/particle at 10^6", "met": False},
+                              {"target": "projected wall time of the 40 s CADAM run", "met": False}]}
+        text = "\n".join(bench.bounds(report))
+        self.assertIn("the PPE", text)
+        self.assertIn("1060 B", text)  # (330 + 730) MB over 10^6 particles
+        row = [l for l in text.splitlines() if l.startswith("| `cadam_bump-0.02-manning`")][0]
+        cells = [c.strip() for c in row.split("|")[1:-1]]
+        self.assertEqual(cells[5], "36000")
+        self.assertEqual(cells[7], "0.2")  # s per step
+        self.assertEqual(cells[-3], "0.0167")  # 600 s / 36 000 steps
+        self.assertEqual(cells[-2], "12.0")
+        self.assertEqual(cells[-1], f"*{12.0 / (0.1 / 0.064):.1f}*")  # projected with the speed-up
+        # Targets met: nothing to explain.
+        for t in report["targets"]:
+            t["met"] = True
+        self.assertEqual(bench.bounds(report), [])
+
 if __name__ == "__main__":
     unittest.main()

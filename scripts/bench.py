@@ -831,6 +831,16 @@ def bounds(report: dict) -> list:
         if speedup:
             extra = (f" A 1-thread run's factor on {p} threads (*projected*) divides by this size's "
                      f"speed-up in the scaling table, {speedup:.2f} (1 against {p} threads).")
+        effs = [s["omp_efficiency"]["ppe_solve"] for s in sizes
+                if (s.get("omp_efficiency") or {}).get("ppe_solve") is not None]
+        mine = [r for r in cad_runs if r["threads"] == int(p)]
+        if effs and mine:
+            share = max(r["phases"].get("ppe_solve", 0) / r["wall_seconds"] for r in mine)
+            extra += (f" On {p} threads the PPE solve is the largest part ({100 * share:.0f} % of the "
+                      f"run): its OpenMP efficiency is {100 * min(effs):.0f}–{100 * max(effs):.0f} % "
+                      "in the table above, since the multigrid V-cycle runs in hypre, whose Debian "
+                      "build has no OpenMP, and only the Krylov loop's products around it are "
+                      "parallel.")
         L.append("\n  The step count is set by the CFL limit at the bore's speed (`time.cfl`), the "
                  "step's cost by the phases above. A run's steps cost more than the bench's, which "
                  "are its first: the bore needs more PPE iterations (the bench's window: 5–6), and "

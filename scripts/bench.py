@@ -186,7 +186,7 @@ def method_of(size_result: dict) -> str:
     if "method" in size_result:
         return size_result["method"]
     first = next(iter(size_result["runs"].values()))
-    return METHOD if isinstance(first.get("process_seconds"), list) else "restart-N"
+    return "restart-1-vs-1+N" if isinstance(first.get("process_seconds"), list) else "restart-N"
 
 
 def saved_repeats(result: dict) -> int:
@@ -334,10 +334,11 @@ def later_steps(m: dict, skip: int = 1) -> dict:
     output = per.get("output", [0.0] * (n + skip))
     compute = sum(w - output[skip + i] for i, w in enumerate(wall)) / n
     dt, it, res = (m[k][skip:] for k in ("log_dt", "log_ppe_iterations", "log_ppe_residual"))
-    first = m["process_seconds"] - sum(wall)  # start-up and first step(s), as a whole process
+    closing = m["phases"].get("output", 0.0) - sum(output)  # the checkpoint after the last step
+    first = m["process_seconds"] - sum(wall) - closing  # start-up to the end of the first step(s)
     return {"threads": m["threads"], "steps": n, "exit_code": 0,
             "phases_per_step": phases, "seconds_per_step": compute,
-            "checkpoint_seconds": m["phases"].get("output", 0.0) - sum(output),
+            "checkpoint_seconds": closing,
             "dt_mean": sum(dt) / len(dt), "ppe_iterations_mean": sum(it) / len(it),
             "ppe_iterations_max": int(max(it)), "ppe_residual_max": max(res),
             "max_rss_bytes": m.get("max_rss_bytes", 0),
@@ -733,11 +734,12 @@ def memory_table(report: dict) -> list:
     return L
 
 
-def real_runs(runs_dir: Path, case: str = "cadam_bump", dx: float = 0.02) -> list:
+def real_runs(runs_dir: Path, case: str = "cadam_bump", dx: float = 0.02, end: float = 40.0) -> list:
     """The completed validation runs of case at dx under runs_dir (`make case` / `make cases`
     folders), each made in one process (so that its run.h5 timing covers the whole run): steps,
     wall time, threads, phase totals, mean PPE iterations, and the settings that change the step
-    count (time.cfl, physics.friction) from the resolved case."""
+    count (time.cfl, physics.friction) from the resolved case. Only runs whose resolved case has
+    this dx and reaches `end` count; a folder that cannot be read is left out."""
     import h5py
     import numpy as np
     out = []
@@ -757,6 +759,9 @@ def real_runs(runs_dir: Path, case: str = "cadam_bump", dx: float = 0.02) -> lis
                 text = f["case"][()]
                 text = text.decode() if isinstance(text, bytes) else str(text)
                 c = tomllib.loads(text)
+                run_dx = float(c.get("particles", {}).get("dx", float("nan")))
+                if not (abs(run_dx - dx) <= 1e-9 * dx and float(f.attrs["end_time"]) >= end - 1e-9):
+                    continue
                 it = np.asarray(f["log/ppe_iterations"][()], dtype=float)
                 started = f.attrs.get("started", b"?")
                 out.append({
@@ -769,7 +774,7 @@ def real_runs(runs_dir: Path, case: str = "cadam_bump", dx: float = 0.02) -> lis
                     "cfl": float(c.get("time", {}).get("cfl", float("nan"))),
                     "friction": str(c.get("physics", {}).get("friction", "?")),
                 })
-        except (OSError, KeyError, tomllib.TOMLDecodeError):
+        except (OSError, KeyError, ValueError, TypeError, tomllib.TOMLDecodeError):
             continue
     return out
 
@@ -795,10 +800,11 @@ def bounds(report: dict) -> list:
                      f"checkpoint read buffers, particle fields); the neighbour list and the operators' "
                      f"per-pair weights {pairs / n:.0f} B; the PPE — its matrix and the multigrid "
                      f"hierarchy built from it — {ppe / n:.0f} B, {100 * ppe / n / 1024:.0f} % of the "
-                     "1 KiB target by itself. With every operator weight stored per pair (about 28 "
-                     "neighbours a particle at a 3 dx support) and an assembled PPE, the target is "
-                     "out of reach: it needs weights recomputed in each operator application and a "
-                     "matrix-free pressure solve.")
+                     "1 KiB target by itself."
+                     + (" With operator weights stored per pair (a full support of radius 3 dx holds "
+                        "about 28 neighbours) and an assembled PPE the target cannot be met: it needs "
+                        "weights recomputed where they are used and a matrix-free pressure solve."
+                        if ppe + m["peak_rss_start_bytes"] >= 1024 * n else ""))
     cad_runs = report.get("real_runs", [])
     if any("CADAM" in t for t in unmet) and cad_runs:
         cad = [s for s in sizes if s["case"] == "cadam_bump" and abs(s["dx"] - 0.02) < 1e-12]
@@ -835,18 +841,34 @@ def bounds(report: dict) -> list:
                 if (s.get("omp_efficiency") or {}).get("ppe_solve") is not None]
         mine = [r for r in cad_runs if r["threads"] == int(p)]
         if effs and mine:
-            share = max(r["phases"].get("ppe_solve", 0) / r["wall_seconds"] for r in mine)
-            extra += (f" On {p} threads the PPE solve is the largest part ({100 * share:.0f} % of the "
-                      f"run): its OpenMP efficiency is {100 * min(effs):.0f}–{100 * max(effs):.0f} % "
-                      "in the table above, since the multigrid V-cycle runs in hypre, whose Debian "
-                      "build has no OpenMP, and only the Krylov loop's products around it are "
-                      "parallel.")
+            r = max(mine, key=lambda r: r["phases"].get("ppe_solve", 0) / r["wall_seconds"])
+            share = r["phases"].get("ppe_solve", 0) / r["wall_seconds"]
+            largest = max(r["phases"], key=lambda k: r["phases"][k])
+            extra += (f" On {p} threads the PPE solve takes {100 * share:.0f} % of `{r['folder']}`"
+                      + (" (its largest phase)" if largest == "ppe_solve" else "")
+                      + f"; its OpenMP efficiency is {100 * min(effs):.0f}–{100 * max(effs):.0f} % "
+                      "in the table above: the multigrid V-cycle runs in hypre, whose Debian build "
+                      "has no OpenMP, and only the Krylov loop's products around it are parallel.")
+        compare = ""
+        if cad:
+            parts = []
+            for r in cad_runs:
+                m = cad[0]["runs"].get(str(r["threads"]))
+                if m:
+                    parts.append(f"`{r['folder']}` {r['wall_seconds'] / r['steps'] / m['seconds_per_step']:.2f}× "
+                                 f"the bench's s/step on {r['threads']} thread(s), "
+                                 f"{r['ppe_iterations_mean']:.1f} PPE iterations a step against "
+                                 f"{m['ppe_iterations_mean']:.1f}")
+            if parts:
+                compare = (" A whole run's step against the bench's (its first steps): "
+                           + "; ".join(parts) + ". Besides the bore's PPE iterations, in a mixed "
+                           "flow a particle's neighbours sit far apart in memory, so the gathers "
+                           "are slower than on the initial lattice (README, \"Where a real run's "
+                           "step goes\").")
         L.append("\n  The step count is set by the CFL limit at the bore's speed (`time.cfl`), the "
-                 "step's cost by the phases above. A run's steps cost more than the bench's, which "
-                 "are its first: the bore needs more PPE iterations (the bench's window: 5–6), and "
-                 "in a mixed flow the neighbours of a particle sit far apart in memory, so every "
-                 "gather is slower than on the initial lattice. A run records the commit of neither "
-                 "binary nor tree; its start time says which code made it (README)." + extra + "\n")
+                 "step's cost by the phases above." + compare + " A run records the commit of "
+                 "neither binary nor tree; its start time says which code made it (README)."
+                 + extra + "\n")
     return L
 
 
@@ -1119,7 +1141,7 @@ def main(argv=None) -> int:
                 saved = args.out_dir / f"{case}-{fmt_dx(dx)}" / f"solver-{solver}-tol{tol:g}.json"
                 if args.reuse and saved.exists():
                     row = json.loads(saved.read_text())
-                    if (row["threads"], row["steps"], saved_repeats(row)) != (
+                    if row.get("method") != METHOD or (row["threads"], row["steps"], saved_repeats(row)) != (
                             args.threads, solver_steps(solver, s["measured_steps"], amg_reuse),
                             max(1, args.repeat)):
                         row = None

@@ -30,7 +30,7 @@ def fake_size(case, dx, fluid, total, s1, s2, rss, ppe_share=0.7):
     runs = {}
     for t, s in (("1", s1), ("2", s2)):
         runs[t] = {"seconds_per_step": s, "seconds_per_particle_step": s / total,
-                   "ppe_share": ppe_share, "max_rss_bytes": rss}
+                   "ppe_share": ppe_share, "max_rss_bytes": rss, "ppe_iterations_mean": 5.5}
     return {"case": case, "dx": dx, "particles": {"fluid": fluid, "total": total},
             "runs": runs, "case_end_time": 40.0,
             "omp_efficiency": {"operators": s1 / (2 * s2), "ppe_assembly": 0.9},
@@ -163,7 +163,9 @@ class Parsing(unittest.TestCase):
         # outside the named phases: step 2 1.0 - 0.8 = 0.2, step 3 1.5 - 1.3 = 0.2
         self.assertAlmostEqual(d["phases_per_step"]["other"], 0.2)
         self.assertAlmostEqual(d["checkpoint_seconds"], 0.6)  # the output after the last step
-        self.assertAlmostEqual(d["first_steps_process_seconds"], 7.5)
+        # start-up to the end of the first step: the process less the later steps and the closing
+        # checkpoint (10 - 2.5 - 0.6)
+        self.assertAlmostEqual(d["first_steps_process_seconds"], 6.9)
         self.assertAlmostEqual(d["dt_mean"], 0.015)
         self.assertEqual((d["ppe_iterations_mean"], d["ppe_iterations_max"]), (3.0, 4))
         self.assertEqual(d["max_rss_bytes"], 300)
@@ -182,6 +184,11 @@ class Parsing(unittest.TestCase):
         # before, neighbours, operators, assembly, solve, shifting, output, other, peak
         self.assertEqual(cells[3:12], ["1000", "400", "0", "0", "600", "0", "0", "0", "2000"])
         self.assertEqual(bench.memory_table({"sizes": []}), [])
+
+    def test_results_of_an_older_method_are_not_taken_for_current_ones(self):
+        old = {"runs": {"1": {"process_seconds": [3.0, 9.0]}}}  # the difference of two restarts
+        self.assertNotEqual(bench.method_of(old), bench.METHOD)
+        self.assertEqual(bench.method_of({"method": bench.METHOD, "runs": {}}), bench.METHOD)
 
     def test_fastest_of_repeated_runs(self):
         def run(tag, wall, output):
@@ -235,20 +242,25 @@ class Bounds(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             root = Path(tmp)
 
-            def make(folder, status, steps, process_steps):
+            def make(folder, status, steps, process_steps, dx=0.02, end=40.0):
                 (root / folder).mkdir()
                 with h5py.File(root / folder / "run.h5", "w") as f:
                     f.attrs.update(status=status, steps=steps, process_steps=process_steps,
-                                   end_time=40.0, wall_seconds=600.0, process_threads=2,
+                                   end_time=end, wall_seconds=600.0, process_threads=2,
                                    started="2026-12-22T05:24:00Z")
                     f["timing/names"] = "neighbours\nppe_solve\nother"
                     f["timing/seconds"] = [60.0, 300.0, 0.0]
-                    f["case"] = '[time]\ncfl = 0.3\n[physics]\nfriction = "manning"\n'
+                    f["case"] = (f'[particles]\ndx = {dx}\n[time]\ncfl = 0.3\n'
+                                 '[physics]\nfriction = "manning"\n')
                     f["log/ppe_iterations"] = [6, 8]
             make("cadam_bump-0.02-manning-cfl0.3", "completed", 30000, 30000)
             make("cadam_bump-0.02-parts", "completed", 30000, 1000)  # a restarted last part
             make("cadam_bump-0.02-stopped", "interrupted", 3000, 3000)
-            make("cadam_bump-0.04", "completed", 9000, 9000)  # another dx
+            make("cadam_bump-0.04", "completed", 9000, 9000, dx=0.04)  # another dx
+            make("cadam_bump-0.025", "completed", 9000, 9000, dx=0.025)  # a dx the glob matches
+            make("cadam_bump-0.02-t5", "completed", 900, 900, end=5.0)  # not to 40 s
+            (root / "cadam_bump-0.02-broken").mkdir()
+            (root / "cadam_bump-0.02-broken" / "run.h5").write_text("not HDF5")
             runs = bench.real_runs(root)
         self.assertEqual([r["folder"] for r in runs], ["cadam_bump-0.02-manning-cfl0.3"])
         r = runs[0]
@@ -278,6 +290,8 @@ class Bounds(unittest.TestCase):
         self.assertEqual(cells[-3], "0.0167")  # 600 s / 36 000 steps
         self.assertEqual(cells[-2], "12.0")
         self.assertEqual(cells[-1], f"*{12.0 / (0.1 / 0.064):.1f}*")  # projected with the speed-up
+        self.assertIn("2.00× the bench's s/step on 1 thread(s), 8.0 PPE iterations a step against 5.5",
+                      text)
         # Targets met: nothing to explain.
         for t in report["targets"]:
             t["met"] = True

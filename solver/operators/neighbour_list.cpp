@@ -110,7 +110,8 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
   resize_counted(dw_zeta_ij_, pairs);
 
   const Kernel kernel = kernel_;
-#pragma omp parallel for schedule(static)
+  int mismatched = 0;
+#pragma omp parallel for schedule(static) reduction(| : mismatched)
   for (std::int64_t ii = 0; ii < ni; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const std::size_t begin = offsets_[i], len = offsets_[i + 1] - begin;
@@ -125,6 +126,9 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
       k += static_cast<std::size_t>((dx * dx + dz * dz < cutoff2) &
                                     (j != static_cast<std::int32_t>(i)));
     });
+    // Both passes must take the same comparisons (were one contracted into an FMA and not the
+    // other, the row's last slots would keep indices of the last build): checked, not assumed.
+    mismatched |= static_cast<int>(k != len);
     const double x_i = xi[i], z_i = zeta[i];
     for (std::size_t q = begin; q < begin + len; ++q) {
       const auto j = static_cast<std::size_t>(neighbours_[q]);
@@ -133,6 +137,8 @@ void NeighbourList::build(std::span<const double> xi, std::span<const double> ze
       dw_zeta_ij_[q] = dw[1];
     }
   }
+  if (mismatched)
+    throw std::logic_error("NeighbourList::build: the count and fill passes disagree on a pair");
 }
 
 }  // namespace bfsph::operators

@@ -137,6 +137,11 @@ def phase_seconds(names_text: str, seconds) -> dict:
     return dict(zip(names, seconds))
 
 
+def h5_text(value) -> str:
+    """An HDF5 string attribute or dataset as h5py returns it (bytes or str) as str."""
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
 def parse_perf_report(text: str, top: int = 15) -> list:
     """Top rows of `perf report --stdio --no-children` ('  12.34%  cmd  dso  [.] symbol')."""
     rows = []
@@ -240,10 +245,8 @@ def read_run(run_dir: Path, last_steps: int | None = None) -> dict:
     import h5py
     import numpy as np
     with h5py.File(run_dir / "run.h5", "r") as f:
-        names = f["timing/names"][()]
-        names = names.decode() if isinstance(names, bytes) else str(names)
-        status = f.attrs["status"]
-        status = status.decode() if isinstance(status, bytes) else str(status)
+        names = h5_text(f["timing/names"][()])
+        status = h5_text(f.attrs["status"])
         ph = phase_seconds(names, f["timing/seconds"][()])
         dt = np.asarray(f["log/dt"][()], dtype=float)
         it = np.asarray(f["log/ppe_iterations"][()], dtype=float)
@@ -322,16 +325,12 @@ def later_steps(m: dict, skip: int = 1) -> dict:
     n = len(wall)
     if n <= 0:
         raise ValueError("later_steps: the run has no step after the ones skipped")
-    per = m["step_phase_seconds"]
-
-    def mean(series):
-        return sum(series[skip:]) / n
-
-    named = [k for k in PHASES if k != "other"]
-    phases = {k: mean(per.get(k, [0.0] * (n + skip))) for k in named}
-    phases["other"] = sum(w - sum(per.get(k, [0.0] * (n + skip))[skip + i] for k in named)
+    zeros = [0.0] * (n + skip)  # a phase the run did not name took no time
+    series = {k: m["step_phase_seconds"].get(k, zeros) for k in PHASES if k != "other"}
+    phases = {k: sum(v[skip:]) / n for k, v in series.items()}
+    phases["other"] = sum(w - sum(v[skip + i] for v in series.values())
                           for i, w in enumerate(wall)) / n
-    output = per.get("output", [0.0] * (n + skip))
+    output = series["output"]
     compute = sum(w - output[skip + i] for i, w in enumerate(wall)) / n
     dt, it, res = (m[k][skip:] for k in ("log_dt", "log_ppe_iterations", "log_ppe_residual"))
     closing = m["phases"].get("output", 0.0) - sum(output)  # the checkpoint after the last step
@@ -749,24 +748,19 @@ def real_runs(runs_dir: Path, case: str = "cadam_bump", dx: float = 0.02, end: f
             continue
         try:
             with h5py.File(f_run, "r") as f:
-                status = f.attrs.get("status", b"")
-                status = status.decode() if isinstance(status, bytes) else str(status)
+                status = h5_text(f.attrs.get("status", b""))
                 steps, part = int(f.attrs.get("steps", 0)), int(f.attrs.get("process_steps", -1))
                 if status != "completed" or steps != part:
                     continue
-                names = f["timing/names"][()]
-                names = names.decode() if isinstance(names, bytes) else str(names)
-                text = f["case"][()]
-                text = text.decode() if isinstance(text, bytes) else str(text)
-                c = tomllib.loads(text)
+                names = h5_text(f["timing/names"][()])
+                c = tomllib.loads(h5_text(f["case"][()]))
                 run_dx = float(c.get("particles", {}).get("dx", float("nan")))
                 if not (abs(run_dx - dx) <= 1e-9 * dx and float(f.attrs["end_time"]) >= end - 1e-9):
                     continue
                 it = np.asarray(f["log/ppe_iterations"][()], dtype=float)
-                started = f.attrs.get("started", b"?")
                 out.append({
-                    "folder": d.name, "started": started.decode() if isinstance(started, bytes)
-                    else str(started), "steps": steps, "end_time": float(f.attrs["end_time"]),
+                    "folder": d.name, "started": h5_text(f.attrs.get("started", b"?")),
+                    "steps": steps, "end_time": float(f.attrs["end_time"]),
                     "wall_seconds": float(f.attrs["wall_seconds"]),
                     "threads": int(f.attrs.get("process_threads", f.attrs.get("threads", 0))),
                     "phases": phase_seconds(names, f["timing/seconds"][()]),

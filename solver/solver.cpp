@@ -19,7 +19,6 @@
 #include "scheme/bed_friction.hpp"
 #include "scheme/blow_up_guard.hpp"
 #include "scheme/corrector.hpp"
-#include "scheme/exact_projection.hpp"
 #include "scheme/number_density.hpp"
 #include "scheme/pair_collision.hpp"
 #include "scheme/particle_motion.hpp"
@@ -96,7 +95,6 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
                                                : Relaxation::compression;
   adjoint_divergence_ = c.ppe.divergence == "adjoint";
   morris_laplacian_ = c.ppe.laplacian == "morris";
-  exact_projection_ = c.ppe.laplacian == "projection";
   momentum_surface_pressure_ = c.free_surface.pressure == "momentum";
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
 
@@ -469,10 +467,6 @@ void Solver::solve_pressure(double dt) {
     }
     ppe_rows_replaced_ +=
         assemble_ppe(neighbours_, laplacian, wall_extrapolation_, in, ppe_matrix_, ppe_rhs_);
-    if (exact_projection_)
-      compose_projection_rows(transformed_, in,
-                              {wall_extrapolation_, wall_side_, bed_.dh, constants_.no_slip},
-                              ppe_matrix_, ppe_rhs_, projection_scratch_);
   }
   auto t = timers_.scope("ppe_solve");
   // Warm start from the last pressure, as q; the state keeps p, so a restart starts the same way.

@@ -97,10 +97,9 @@ class Solver {
   Relaxation relaxation_ = Relaxation::compression;  // ppe.relaxation, parsed once
   bool adjoint_divergence_ = false;                  // ppe.divergence = "adjoint"
   bool morris_laplacian_ = false;                    // ppe.laplacian = "morris"
-  bool exact_projection_ = false;                    // ppe.laplacian = "projection"
   bool momentum_surface_pressure_ = false;           // free_surface.pressure = "momentum"
   ClosedDomainPpe closed_ppe_;
-  SparseMatrix ppe_matrix_, projection_scratch_;
+  SparseMatrix ppe_matrix_;
   Eigen::VectorXd ppe_rhs_, ppe_solution_;
   double c0_ = 1;
   std::vector<double> reference_density_;

@@ -141,10 +141,9 @@ const ParameterTable<PpeConfig>& ppe_table() {
               {"bicgstab_ilu0", "bicgstab_amg", "bicgstab_ilut", "bicgstab_diagonal", "umfpack"},
               "sparse linear solver: BiCGSTAB preconditioned by ILU(0), a BoomerAMG V-cycle "
               "(hypre), ILUT or the diagonal; or UMFPACK's direct LU")
-          .choice("laplacian", &PpeConfig::laplacian, "sph2", {"sph2", "morris", "projection"},
-                  "PPE Laplacian: transformed SPH(2), the Morris baseline "
-                  "(no h'' terms; inconsistent on disordered particles), or projection: the "
-                  "corrected divergence of the corrector's gradient (an exact projection)")
+          .choice("laplacian", &PpeConfig::laplacian, "sph2", {"sph2", "morris"},
+                  "PPE Laplacian: transformed SPH(2), or the Morris baseline "
+                  "(no h'' terms; inconsistent on disordered particles)")
           .real("tolerance", &PpeConfig::tolerance, 1e-8, 1e-14, 1e-2,
                 "relative residual tolerance of iterative solvers")
           .integer("max_iterations", &PpeConfig::max_iterations, 1000, 1, 100000,

@@ -7,7 +7,6 @@ add_library(bfsph_solver STATIC
   bed_friction.cpp
   predictor.cpp
   assemble_ppe.cpp
-  exact_projection.cpp
   ilu0_preconditioner.cpp
   boomeramg_preconditioner.cpp
   solve_ppe.cpp

@@ -6,10 +6,11 @@
 
 namespace bfsph::solver {
 
-namespace {}  // namespace
+namespace {
 
-// By default only compression is relaxed: near the free surface C_i < C0 because the support is
-// cut, not because the fluid expanded, and relaxing that deficit would pull the surface down.
+// 1 − C_i/C_i⁰ where the relaxation acts, else 0. By default only compression is relaxed: near
+// the free surface C_i < C0 because the support is cut, not because the fluid expanded, and
+// relaxing that deficit would pull the surface down.
 double relaxed_deficit(const operators::NeighbourList& nl, const PpeInputs& in, std::size_t i) {
   const double deficit = 1 - in.number_density[i] / in.reference_density[i];
   if (deficit <= 0 || in.relaxation == Relaxation::both) return deficit;
@@ -19,8 +20,6 @@ double relaxed_deficit(const operators::NeighbourList& nl, const PpeInputs& in, 
     if (in.free_surface[static_cast<std::size_t>(nb[k])]) return 0;
   return deficit;
 }
-
-namespace {
 
 // Sorts a row by column (factorisations expect ordered indices; the columns are distinct). An
 // entry's place is the number of columns below its own: counting them has no branch, where an

@@ -31,9 +31,6 @@ struct PpeInputs {
   std::span<const double> volume = {};
 };
 
-// 1 − C_i/C_i⁰ where the relaxation acts (in.relaxation), else 0.
-double relaxed_deficit(const operators::NeighbourList& nl, const PpeInputs& in, std::size_t i);
-
 // Fills the matrix (rows sorted by column, the neighbour pattern plus the diagonal) and the
 // right-hand side. Rows are written in parallel straight into the compressed arrays.
 // A fluid row whose stencil sums to a diagonal ≥ 0 is not a Laplacian at all (SPH(2) on a torn

@@ -3,26 +3,25 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 #include <vector>
 
 namespace bfsph::post {
 
-double gauge_depth(std::span<const double> xi, std::span<const double> zeta,
-                   std::span<const double> half_cell, double x_gauge, double dx,
-                   const CubicSpline& bed) {
-  // (ζ, index) of the particles in the gauge's window.
-  std::vector<std::pair<double, std::size_t>> column;
-  for (std::size_t i = 0; i < xi.size(); ++i)
-    if (std::abs(xi[i] - x_gauge) < 1.5 * dx) column.emplace_back(zeta[i], i);
-  if (column.empty()) return 0;
-  std::sort(column.begin(), column.end());
-  if (column.front().first > 2 * dx) return 0;  // nothing standing on the bed: dry
-  std::size_t top = 0;
-  while (top + 1 < column.size() && column[top + 1].first - column[top].first <= 2 * dx) ++top;
-  const auto i = column[top].second;
-  const double half = half_cell.empty() ? 0.5 * dx : half_cell[i];
-  return std::max(0.0, zeta[i] + half + bed.value(xi[i]) - bed.value(x_gauge));
+double gauge_depth_vol(std::span<const double> x, std::span<const double> volume, double x_gauge,
+                       double dx) {
+  double area = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i] >= x_gauge - dx && x[i] < x_gauge + dx) area += volume[i];
+  return area / (2 * dx);
+}
+
+double gauge_depth_top(std::span<const double> x, std::span<const double> y, double x_gauge,
+                       double dx, double bed_at_gauge) {
+  double highest = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::abs(x[i] - x_gauge) < dx) highest = std::max(highest, y[i]);
+  // Not clamped at 0: a reading below the bed would show a fault, not a dry gauge.
+  return std::isfinite(highest) ? highest + 0.5 * dx - bed_at_gauge : 0.0;
 }
 
 double front_position(std::span<const double> x, std::span<const double> zeta, double dx) {

@@ -83,13 +83,25 @@ void render(const fs::path& dir, const std::string& name) {
 
 namespace {
 
+// A simulated curve: NAME<suffix>.dat; the first of a plot is drawn solid, the others dashed.
+struct Curve {
+  std::string label, suffix;
+  const Series& series;
+};
+
 void plot_series(const fs::path& dir, const std::string& name, const std::string& what,
-                 const std::string& axes, const Series& simulated,
+                 const std::string& axes, const std::vector<Curve>& simulated,
                  const std::vector<LabelledSeries>& measured, const std::string& columns) {
-  write_text_atomically(dir / (name + ".dat"), series_data(simulated, columns + " (bfsph)"));
   std::ostringstream gp;
-  gp << script_head(name, what, 1000, 600) << axes << "set grid\nset key left top\n"
-     << "plot \"" << name << ".dat\" using 1:2 with lines lw 2 lc rgb \"#1f4e9c\" title \"bfsph\"";
+  gp << script_head(name, what, 1000, 600) << axes << "set grid\nset key left top\nplot ";
+  for (std::size_t k = 0; k < simulated.size(); ++k) {
+    const auto& c = simulated[k];
+    const auto file = name + c.suffix + ".dat";
+    write_text_atomically(dir / file, series_data(c.series, columns + " (" + c.label + ")"));
+    gp << (k ? ", \\\n     " : "") << '"' << file << "\" using 1:2 with lines lw 2 "
+       << (k ? "dt 2 " : "") << "lc rgb \"" << (k ? "#7a9cd6" : "#1f4e9c") << "\" title "
+       << gp_text(c.label) << " noenhanced";
+  }
   for (std::size_t k = 0; k < measured.size(); ++k) {
     const auto ref = name + "_ref" + std::to_string(k);
     write_text_atomically(
@@ -109,13 +121,13 @@ bool gnuplot_available() {
   return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
-void plot_gauge(const fs::path& dir, const std::string& gauge, double x, const Series& simulated,
-                const std::vector<LabelledSeries>& measured) {
+void plot_gauge(const fs::path& dir, const std::string& gauge, double x, const Series& vol,
+                const Series& top, const std::vector<LabelledSeries>& measured) {
   std::ostringstream axes;
   axes << "set title " << gp_text("gauge " + gauge + " (x = " + std::to_string(x) + " m)") << "\n"
        << "set xlabel \"t [s]\"\nset ylabel \"depth above the bed [m]\"\n";
-  plot_series(dir, "gauge_" + gauge, "Water depth at gauge " + gauge, axes.str(), simulated,
-              measured, "t_s depth_m");
+  plot_series(dir, "gauge_" + gauge, "Water depth at gauge " + gauge, axes.str(),
+              {{"bfsph (vol)", "", vol}, {"bfsph (top)", "_top", top}}, measured, "t_s depth_m");
 }
 
 void plot_front(const fs::path& dir, const Series& simulated,
@@ -123,8 +135,8 @@ void plot_front(const fs::path& dir, const Series& simulated,
   const std::string axes =
       "set title \"surge front\"\nset xlabel \"T = t (2g/L)^{1/2}\"\nset ylabel \"Z = front / "
       "L\"\n";
-  plot_series(dir, "front", "Surge front position, dimensionless", axes, simulated, measured,
-              "T Z");
+  plot_series(dir, "front", "Surge front position, dimensionless", axes, {{"bfsph", "", simulated}},
+              measured, "T Z");
 }
 
 void plot_particles(const fs::path& dir, const std::string& name, const solver::Snapshot& s,

@@ -29,9 +29,10 @@ void render(const std::filesystem::path& dir, const std::string& name);
 // Each writes NAME.dat (+ NAME_refK.dat), NAME.gp and renders NAME.png (under a temporary name,
 // then renamed); throws RunError with gnuplot's message when rendering fails.
 
-// Depth against time at one gauge, with the measurements when declared.  NAME = gauge_<gauge>.
+// Depth against time at one gauge: the vol depth solid, the top depth dashed (NAME_top.dat), with
+// the measurements when declared.  NAME = gauge_<gauge>.
 void plot_gauge(const std::filesystem::path& dir, const std::string& gauge, double x,
-                const Series& simulated, const std::vector<LabelledSeries>& measured);
+                const Series& vol, const Series& top, const std::vector<LabelledSeries>& measured);
 
 // Surge front Z = front/L against T = t sqrt(2g/L), with the measurements.  NAME = front.
 void plot_front(const std::filesystem::path& dir, const Series& simulated,

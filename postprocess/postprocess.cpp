@@ -59,7 +59,8 @@ struct Inputs {
 struct History {
   std::vector<PvdEntry> pvd;
   std::vector<double> times;
-  std::vector<Series> gauge_depth;  // per gauge
+  std::vector<Series> gauge_depth;  // per gauge, the vol definition (gauges.hpp)
+  std::vector<Series> gauge_top;    // per gauge, the top definition
   Series front;                     // front x over t
   std::size_t fluid_last = 0;
   std::optional<double> density_error_first, density_error_last;
@@ -117,16 +118,6 @@ Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
   return in;
 }
 
-// Half of each particle's cell height (volume / dx), where case.h5 knows the particle.
-std::vector<double> half_cells(const Inputs& in, const solver::Snapshot& s) {
-  const double dx = in.case_data.dx;
-  std::vector<double> half(s.size(), 0.5 * dx);
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (const auto v = in.fluid_volume.find(s.id[i]); v != in.fluid_volume.end())
-      half[i] = 0.5 * v->second / dx;
-  return half;
-}
-
 std::vector<double> volumes(const Inputs& in, const solver::Snapshot& s) {
   const double dx = in.case_data.dx;
   std::vector<double> v(s.size(), dx * dx);
@@ -146,25 +137,29 @@ double density_error(const Inputs& in, const solver::Snapshot& s) {
 History process_snapshots(const Inputs& in, const fs::path& out) {
   History h;
   h.gauge_depth.resize(in.config.gauges.size());
+  h.gauge_top.resize(in.config.gauges.size());
   const double dx = in.case_data.dx;
   fs::create_directories(out / "vtk");
   for (std::size_t k = 0; k < in.snapshots.size(); ++k) {
     const auto& path = in.snapshots[k];
     const auto s = solver::read_snapshot(path);
+    const auto volume = volumes(in, s);
     const auto vtu = vtu_path_for(out, path);
     if (is_up_to_date(vtu, path)) {
       ++h.vtu_up_to_date;
     } else {
-      write_snapshot_vtu(vtu, s, volumes(in, s));
+      write_snapshot_vtu(vtu, s, volume);
       ++h.vtu_written;
     }
     h.pvd.push_back({s.time, fs::relative(vtu, out).string()});
     h.times.push_back(s.time);
-    const auto half = half_cells(in, s);
     for (std::size_t g = 0; g < in.config.gauges.size(); ++g) {
+      const double x = in.config.gauges[g].x;
       h.gauge_depth[g].t.push_back(s.time);
-      h.gauge_depth[g].value.push_back(
-          gauge_depth(s.xi, s.zeta, half, in.config.gauges[g].x, dx, in.case_data.bottom));
+      h.gauge_depth[g].value.push_back(gauge_depth_vol(s.x, volume, x, dx));
+      h.gauge_top[g].t.push_back(s.time);
+      h.gauge_top[g].value.push_back(
+          gauge_depth_top(s.x, s.y, x, dx, in.case_data.bottom.value(x)));
     }
     h.front.t.push_back(s.time);
     h.front.value.push_back(front_position(s.x, s.zeta, dx));
@@ -173,7 +168,7 @@ History process_snapshots(const Inputs& in, const fs::path& out) {
     const bool flagged = std::any_of(s.free_surface.begin(), s.free_surface.end(),
                                      [](std::int32_t f) { return f != 0; });
     if (!h.density_error_first && flagged) h.density_error_first = density_error(in, s);
-    if (in.config.geometry.lid) h.kinetic_energy.push_back(kinetic_energy(s, volumes(in, s)));
+    if (in.config.geometry.lid) h.kinetic_energy.push_back(kinetic_energy(s, volume));
     if (k + 1 == in.snapshots.size()) {
       if (flagged) h.density_error_last = density_error(in, s);
       h.fluid_last = s.size();
@@ -185,11 +180,12 @@ History process_snapshots(const Inputs& in, const fs::path& out) {
 void write_gauges_csv(const fs::path& file, const CaseConfig& config, const History& h) {
   std::ostringstream csv;
   csv << "t_s";
-  for (const auto& g : config.gauges) csv << ',' << g.name << "_depth_m";
+  for (const auto& g : config.gauges) csv << ',' << g.name << "_depth_m," << g.name << "_top_m";
   csv << '\n' << std::setprecision(9);
   for (std::size_t k = 0; k < h.times.size(); ++k) {
     csv << h.times[k];
-    for (const auto& series : h.gauge_depth) csv << ',' << series.value[k];
+    for (std::size_t g = 0; g < config.gauges.size(); ++g)
+      csv << ',' << h.gauge_depth[g].value[k] << ',' << h.gauge_top[g].value[k];
     csv << '\n';
   }
   write_text_atomically(file, csv.str());
@@ -278,7 +274,8 @@ bool make_plots(const Options& options, const Inputs& in, const History& h, cons
     for (const auto& r : in.gauge_refs)
       if (r.gauge == g) measured.push_back({r.label, r.series});
     const auto& gauge = in.config.gauges[g];
-    attempt([&] { plot_gauge(dir, gauge.name, gauge.x, h.gauge_depth[g], measured); });
+    attempt(
+        [&] { plot_gauge(dir, gauge.name, gauge.x, h.gauge_depth[g], h.gauge_top[g], measured); });
   }
   if (cavity) attempt([&] { plot_cavity(dir, *cavity); });
   if (!in.front_refs.empty()) {
@@ -358,9 +355,11 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
       r.reference_label = ref->label;
       r.reference_file = ref->file;
       r.comparison = compare(series, ref->series);
+      r.comparison_top = compare(h.gauge_top[g], ref->series);
       r.arrival_exp = arrival_time(ref->series, arrival_depth);
-      log << "  gauge " << r.name << ": RMSE " << r.comparison.rmse << " m over "
-          << r.comparison.points << " measured points\n";
+      log << "  gauge " << r.name << ": RMSE " << r.comparison.rmse << " m (vol), "
+          << r.comparison_top.rmse << " m (top) over " << r.comparison.points
+          << " measured points\n";
     }
     summary.gauges.push_back(r);
   }

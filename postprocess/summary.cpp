@@ -206,11 +206,21 @@ std::string summary_json(const SummaryData& d) {
                   "positive = compressed"));
   j.end_object();
 
+  // Older summaries scored another depth under the same keys: the definition is named, so a
+  // reader comparing runs can tell.
+  if (!d.gauges.empty())
+    j.value("gauge_depth_note",
+            std::string("depth_definition \"vol\": the fluid particles' volume in the strip "
+                        "x_g - dx <= x < x_g + dx over 2 dx (max_depth_m, arrival_sim_s, rmse_m, "
+                        "mean_diff_m; gauges.csv <name>_depth_m); \"top\": the highest fluid "
+                        "particle with |x - x_g| < dx, + dx/2, - the bed at x_g, 0 if none "
+                        "(rmse_top_m, mean_diff_top_m; gauges.csv <name>_top_m)"));
   j.begin_array("gauges");
   for (const auto& g : d.gauges) {
     j.begin_object();
     j.value("name", g.name);
     j.value("x_m", g.x);
+    j.value("depth_definition", std::string("vol"));
     j.value("max_depth_m", g.max_depth);
     j.value("arrival_sim_s", g.arrival_sim);
     if (g.reference_file) {
@@ -219,6 +229,8 @@ std::string summary_json(const SummaryData& d) {
       j.value("reference_points", count(g.comparison.points));
       j.value("rmse_m", g.comparison.rmse);
       j.value("mean_diff_m", g.comparison.mean_diff);
+      j.value("rmse_top_m", g.comparison_top.rmse);
+      j.value("mean_diff_top_m", g.comparison_top.mean_diff);
       j.value("arrival_exp_s", g.arrival_exp);
     }
     j.end_object();

@@ -27,6 +27,8 @@ struct RunInfo {
 // Never throws: a missing or unreadable run.h5 gives status "no run.h5" / "unreadable run.h5".
 RunInfo read_run_info(const std::filesystem::path& run_file);
 
+// Depth, arrival and `comparison` are of the vol depth, `comparison_top` of the top depth
+// (gauges.hpp).
 struct GaugeResult {
   std::string name;
   double x = 0;
@@ -34,7 +36,7 @@ struct GaugeResult {
   std::optional<double> arrival_sim;
   // Present when a gauge_depth reference is declared for this gauge.
   std::optional<std::string> reference_label, reference_file;
-  Comparison comparison;
+  Comparison comparison, comparison_top;
   std::optional<double> arrival_exp;
 };
 

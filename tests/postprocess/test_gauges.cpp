@@ -1,4 +1,4 @@
-// The gauge-depth definition on synthetic particle sets, where the right answer is known.
+// The gauge-depth definitions on synthetic particle sets, where the right answer is known.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,85 +9,115 @@
 namespace bfsph::post {
 namespace {
 
-constexpr double dx = 0.02;
-const CubicSpline flat({0.0, 2.0}, {0.0, 0.0});
+// A power of two: lattice positions and x_g ± dx are exact in binary, so a gauge on a column's
+// centre or edge meets the strip's ends as in exact arithmetic, with no round-off to decide.
+constexpr double dx = 1.0 / 64;
 
-struct Cloud {
-  std::vector<double> xi, zeta, half;
-  void add(double x, double z, double h = 0.5 * dx) {
-    xi.push_back(x);
-    zeta.push_back(z);
-    half.push_back(h);
-  }
-  double depth(double x_gauge, const CubicSpline& bed = flat) const {
-    return gauge_depth(xi, zeta, half, x_gauge, dx, bed);
-  }
+// A bed line h(x) = slope · (x − 0.5); slope 0 is a flat bed at 0.
+struct Bed {
+  double slope = 0;
+  double at(double x) const { return slope * (x - 0.5); }
 };
 
-TEST(GaugeDepth, ColumnOnALatticeEndsHalfACellAboveTheTopParticle) {
-  Cloud c;
-  for (int j = 0; j < 10; ++j) c.add(0.51, (j + 0.5) * dx);
-  EXPECT_NEAR(c.depth(0.5), 10 * dx, 1e-12);
-}
-
-TEST(GaugeDepth, SplashParticleAboveAGapDoesNotCount) {
-  Cloud c;
-  for (int j = 0; j < 10; ++j) c.add(0.5, (j + 0.5) * dx);
-  c.add(0.5 + 0.5 * dx, 9.5 * dx + 2.5 * dx);  // a gap of 2.5 dx above the column's top
-  EXPECT_NEAR(c.depth(0.5), 10 * dx, 1e-12);
-  // A particle 1.5 dx above the top is part of the column (a gap of at most 2 dx) and bridges
-  // the gap: the splash particle then belongs to the column too.
-  c.add(0.5, 9.5 * dx + 1.5 * dx);
-  EXPECT_NEAR(c.depth(0.5), 12.5 * dx, 1e-12);
-}
-
-TEST(GaugeDepth, EmptyGaugeIsDry) {
-  Cloud c;
-  EXPECT_EQ(c.depth(0.5), 0.0);
-  for (int j = 0; j < 10; ++j) c.add(0.5 + 1.5 * dx, (j + 0.5) * dx);  // just outside the window
-  EXPECT_EQ(c.depth(0.5), 0.0);
-  // Particles over the gauge but none within 2 dx of the bed: spray, not water standing there.
-  Cloud spray;
-  for (int j = 0; j < 3; ++j) spray.add(0.5, 2.1 * dx + j * dx);
-  EXPECT_EQ(spray.depth(0.5), 0.0);
-}
-
-TEST(GaugeDepth, StillWaterDepthIsExactWithFittedColumns) {
-  // The preprocessor's fitted columns: N = round(L/dx) particles spaced L/N, volume dx·L/N, so
-  // half the cell height is L/(2N). Three neighbouring columns of slightly different depth.
-  Cloud c;
-  const double depths[] = {0.2137, 0.2061, 0.1994};
-  for (int col = -1; col <= 1; ++col) {
-    const double L = depths[col + 1];
-    const auto n = std::lround(L / dx);
-    const double s = L / static_cast<double>(n);
-    for (long j = 0; j < n; ++j) c.add(0.7 + col * dx, (static_cast<double>(j) + 0.5) * s, 0.5 * s);
+// Fluid particles in the physical plane, as a snapshot gives them (x = ξ, y = ζ + h(ξ)).
+struct Cloud {
+  Bed bed;
+  std::vector<double> x, y, volume;
+  void add(double xi, double zeta, double v = dx * dx) {
+    x.push_back(xi);
+    y.push_back(zeta + bed.at(xi));
+    volume.push_back(v);
   }
-  // Over a flat bed the walk ends at the window's highest particle: the deepest column's top.
-  EXPECT_NEAR(c.depth(0.7), depths[0], 1e-12);
-}
-
-TEST(GaugeDepth, StillWaterOverASlopeIsExactAtTheGauge) {
-  // Level 0.3 over the bed h = 0.5 (x − 0.5): each column is 0.3 − h(ξ) deep, fitted as above. The
-  // window spans several columns standing on different bed levels; the reading is the depth
-  // under the gauge itself, also between lattice columns.
-  const CubicSpline slope({0.0, 2.0}, {-0.25, 0.75});
-  Cloud c;
-  for (int col = 0; col < 100; ++col) {
-    const double x = (col + 0.5) * dx, L = 0.3 - slope.value(x);
-    if (L <= 0) continue;
-    const auto n = std::lround(L / dx);
-    const double s = L / static_cast<double>(n);
-    for (long j = 0; j < n; ++j) c.add(x, (static_cast<double>(j) + 0.5) * s, 0.5 * s);
+  // Lattice columns over [x0, x1), each `layers` particles deep (depth layers · dx over its bed).
+  void add_column(double x0, double x1, int layers) {
+    for (int k = 0; x0 + (k + 0.5) * dx < x1; ++k)
+      for (int j = 0; j < layers; ++j) add(x0 + (k + 0.5) * dx, (j + 0.5) * dx);
   }
-  for (const double xg : {0.25, 0.51, 0.6})
-    EXPECT_NEAR(c.depth(xg, slope), 0.3 - slope.value(xg), 1e-12) << xg;
+  double vol(double x_gauge) const { return gauge_depth_vol(x, volume, x_gauge, dx); }
+  double top(double x_gauge) const { return gauge_depth_top(x, y, x_gauge, dx, bed.at(x_gauge)); }
+};
+
+// Gauges on the edge between two lattice columns (columns from 0.25), on a column's centre and in
+// between: the half-open strip must hold two columns wherever the gauge is.
+const double gauge_positions[] = {0.5, 0.5 + 0.5 * dx, 0.517, 0.6033};
+
+TEST(GaugeDepth, UniformColumnOverAFlatBed) {
+  Cloud c;
+  c.add_column(0.25, 0.75, 12);
+  const double H = 12 * dx;
+  for (const double xg : gauge_positions) {
+    EXPECT_NEAR(c.vol(xg), H, 1e-14) << xg;
+    // Over a flat bed the top particle's cell ends on the surface: exact too.
+    EXPECT_NEAR(c.top(xg), H, 1e-14) << xg;
+  }
 }
 
-TEST(GaugeDepth, UnknownVolumesUseHalfADx) {
-  std::vector<double> xi(5, 1.0), zeta;
-  for (int j = 0; j < 5; ++j) zeta.push_back((j + 0.5) * dx);
-  EXPECT_NEAR(gauge_depth(xi, zeta, {}, 1.0, dx, flat), 5 * dx, 1e-12);
+TEST(GaugeDepth, UniformColumnOverASlopingBed) {
+  // Water of uniform depth H over h = 0.4 (x − 0.5). vol counts the strip's water whatever bed it
+  // stands on; top reads the highest particle in |x − x_g| < dx, which stands on a bed up to
+  // 0.4 dx higher than the gauge's: within the lattice's half spacing.
+  Cloud c;
+  c.bed.slope = 0.4;
+  c.add_column(0.25, 0.75, 12);
+  const double H = 12 * dx;
+  for (const double xg : gauge_positions) {
+    EXPECT_NEAR(c.vol(xg), H, 1e-14) << xg;
+    EXPECT_NEAR(c.top(xg), H, 0.5 * dx) << xg;
+    EXPECT_GE(c.top(xg), H - 1e-14) << xg;  // the upslope neighbour's surface, never below
+  }
+}
+
+TEST(GaugeDepth, FittedColumnsReadTheirDepthByVolume) {
+  // The preprocessor fits a column of depth L with N = round(L/dx) particles of volume dx·L/N:
+  // the strip's volume is then L per unit width, though L is no multiple of dx.
+  Cloud c;
+  const double L = 0.2137;
+  const auto n = std::lround(L / dx);
+  const double spacing = L / static_cast<double>(n);
+  for (int k = 0; 0.25 + (k + 0.5) * dx < 0.75; ++k)
+    for (long j = 0; j < n; ++j)
+      c.add(0.25 + (k + 0.5) * dx, (static_cast<double>(j) + 0.5) * spacing, dx * spacing);
+  for (const double xg : gauge_positions) {
+    EXPECT_NEAR(c.vol(xg), L, 1e-14) << xg;
+    EXPECT_NEAR(c.top(xg), L, 0.5 * dx) << xg;
+  }
+}
+
+TEST(GaugeDepth, ASplashMovesTopButNotVol) {
+  Cloud c;
+  c.add_column(0.25, 0.75, 12);
+  const double xg = 0.5 + 0.5 * dx, H = 12 * dx, vol = c.vol(xg);
+  // The top particle of the column under the gauge thrown 10 dx above the surface: the water in
+  // the strip is the same, its highest particle is not.
+  std::size_t thrown = 0;
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    if (c.x[i] == xg && c.y[i] > c.y[thrown]) thrown = i;
+  ASSERT_NEAR(c.y[thrown], H - 0.5 * dx, 1e-14);
+  c.y[thrown] += 10 * dx;
+  EXPECT_EQ(c.vol(xg), vol);
+  EXPECT_NEAR(c.top(xg), H + 10 * dx, 1e-14);
+  // A drop arriving from elsewhere adds its own volume, not its height.
+  c.add(xg + 0.3 * dx, H + 20 * dx);
+  EXPECT_NEAR(c.vol(xg), H + dx * dx / (2 * dx), 1e-14);
+  EXPECT_NEAR(c.top(xg), H + 20.5 * dx, 1e-14);
+}
+
+TEST(GaugeDepth, NoParticlesIsDry) {
+  Cloud c;
+  EXPECT_EQ(c.vol(0.5), 0.0);
+  EXPECT_EQ(c.top(0.5), 0.0);
+  // Water beyond both windows, from x_g + dx (outside the half-open strip and the open window).
+  for (const double x : {0.5 + dx, 0.5 + 1.5 * dx, 0.5 - 1.5 * dx}) c.add(x, 0.5 * dx);
+  EXPECT_EQ(c.vol(0.5), 0.0);
+  EXPECT_EQ(c.top(0.5), 0.0);
+}
+
+TEST(GaugeDepth, TheStripIsHalfOpen) {
+  // A particle at x_g − dx is in vol's strip but not in top's open window.
+  Cloud c;
+  c.add(0.5 - dx, 0.5 * dx);
+  EXPECT_EQ(c.vol(0.5), dx * dx / (2 * dx));
+  EXPECT_EQ(c.top(0.5), 0.0);
 }
 
 TEST(FrontPosition, LargestXNearTheBedPlusHalfACell) {

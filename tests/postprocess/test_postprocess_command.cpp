@@ -107,39 +107,47 @@ void check_gauges(const fs::path& out) {
   std::ifstream csv(out / "gauges.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "t_s,G_flat_depth_m,G_crest_depth_m");
+  EXPECT_EQ(line, "t_s,G_flat_depth_m,G_flat_top_m,G_crest_depth_m,G_crest_top_m");
   std::size_t rows = 0;
   while (std::getline(csv, line)) {
     ++rows;
     std::stringstream ss(line);
     std::string field;
     std::getline(ss, field, ',');
-    for (const auto& [name, x] : gauges) {
-      std::getline(ss, field, ',');
-      // Within dx/2 is the contract; the solver keeps still water (nearly) exact, and the gauge
-      // corrects for the bed under the top particle, so the reading is far better than that.
-      EXPECT_NEAR(std::stod(field), level - bed.value(x), 0.5 * dx) << name << ": " << line;
-      EXPECT_NEAR(std::stod(field), level - bed.value(x), 1e-3) << name << ": " << line;
-    }
+    for (const auto& [name, x] : gauges)
+      for (const char* definition : {"depth (vol)", "top"}) {
+        std::getline(ss, field, ',');
+        // Within dx/2 is the contract. The solver keeps still water (nearly) exact; both gauges
+        // stand where the bed is flat or level (the crest), and there both definitions are exact.
+        EXPECT_NEAR(std::stod(field), level - bed.value(x), 0.5 * dx)
+            << name << " " << definition << ": " << line;
+        EXPECT_NEAR(std::stod(field), level - bed.value(x), 1e-3)
+            << name << " " << definition << ": " << line;
+      }
   }
   EXPECT_EQ(rows, solver::list_snapshots(out).size());
 }
 
 void check_summary(const fs::path& out) {
   const auto json = testing::read_file_bytes(out / "summary.json");
-  for (const char* key : {"\"fluid_particles\"", "\"steps\"", "\"wall_seconds\"",
-                          "\"particle_steps_per_second\"", "\"ppe_solve_share\"",
-                          "\"volume_drift\"", "\"relative_change\": 0", "\"status\": \"completed\"",
-                          "\"rmse_m\"", "\"arrival_sim_s\"", "\"arrival_exp_s\"", "\"G_crest\""})
+  for (const char* key :
+       {"\"fluid_particles\"", "\"steps\"", "\"wall_seconds\"", "\"particle_steps_per_second\"",
+        "\"ppe_solve_share\"", "\"volume_drift\"", "\"relative_change\": 0",
+        "\"status\": \"completed\"", "\"rmse_m\"", "\"rmse_top_m\"",
+        "\"depth_definition\": \"vol\"", "\"gauge_depth_note\"", "\"arrival_sim_s\"",
+        "\"arrival_exp_s\"", "\"G_crest\""})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   // The solver's own peak memory, carried over from run.h5 (a real number, not null).
   const auto peak = json.find("\"peak_rss_bytes\": ");
   ASSERT_NE(peak, std::string::npos) << json;
   EXPECT_GT(std::stod(json.substr(peak + 18)), 1e6) << json;
-  // The made-up measurement is 1 cm above the still-water depth of the flat gauge.
-  const auto at = json.find("\"rmse_m\": ");
-  ASSERT_NE(at, std::string::npos);
-  EXPECT_NEAR(std::stod(json.substr(at + 10)), 0.01, 2e-3) << json;
+  // The made-up measurement is 1 cm above the still-water depth of the flat gauge, by either
+  // definition.
+  for (const std::string key : {"\"rmse_m\": ", "\"rmse_top_m\": "}) {
+    const auto at = json.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    EXPECT_NEAR(std::stod(json.substr(at + key.size())), 0.01, 2e-3) << key << json;
+  }
   EXPECT_NE(json.find("\"reference_points\": 2"), std::string::npos) << json;
 }
 
@@ -158,6 +166,7 @@ void check_plots(const fs::path& out) {
     EXPECT_TRUE(fs::exists(plots / (name + ".dat"))) << name;
   }
   EXPECT_TRUE(fs::exists(plots / "gauge_G_flat_ref0.dat"));
+  EXPECT_TRUE(fs::exists(plots / "gauge_G_flat_top.dat"));  // the top depth, drawn dashed
   for (const auto& entry : fs::directory_iterator(plots))
     EXPECT_NE(entry.path().filename().string()[0], '.') << "temporary file left: " << entry.path();
 }

@@ -43,14 +43,17 @@ TEST(SummaryJson, HasTheDocumentedKeys) {
   g.reference_label = "m";
   g.reference_file = "f.csv";
   g.comparison = {3, 0.01, 0.002};
+  g.comparison_top = {3, 0.03, 0.025};
   d.gauges.push_back(g);
   d.fronts.push_back({"k", "z.csv", {4, 0.05, -0.01}});
   const auto json = summary_json(d);
-  for (const char* key : {"\"fluid_particles\": 100", "\"steps\": 10", "\"wall_seconds\": 2",
-                          "\"particle_steps_per_second\": 500", "\"ppe_solve_share\": null",
-                          "\"volume_drift\"", "\"relative_change\": 0", "\"rmse_m\": 0.01",
-                          "\"arrival_sim_s\": null", "\"arrival_exp_s\": null", "\"rmse_Z\": 0.05",
-                          "\"mean_diff_Z\": -0.01", "\"peak_rss_bytes\": 123456789"})
+  for (const char* key :
+       {"\"fluid_particles\": 100", "\"steps\": 10", "\"wall_seconds\": 2",
+        "\"particle_steps_per_second\": 500", "\"ppe_solve_share\": null", "\"volume_drift\"",
+        "\"relative_change\": 0", "\"rmse_m\": 0.01", "\"arrival_sim_s\": null",
+        "\"arrival_exp_s\": null", "\"rmse_Z\": 0.05", "\"mean_diff_Z\": -0.01",
+        "\"peak_rss_bytes\": 123456789", "\"depth_definition\": \"vol\"", "\"mean_diff_m\": 0.002",
+        "\"rmse_top_m\": 0.03", "\"mean_diff_top_m\": 0.025"})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
 }
 

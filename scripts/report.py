@@ -5,7 +5,10 @@ Usage: report.py [--runs runs] [--geometries geometries] [--out reports]   (what
 
 One table row per run folder (case, dx, end time): fluid particles, steps, wall time,
 particle-steps per second, PPE share, status and the case's error metric(s):
-  - gauge RMSE per gauge with a gauge_depth reference (summary.json "gauges"),
+  - gauge RMSE per gauge with a gauge_depth reference (summary.json "gauges"): of the vol depth
+    (rmse_m) and of the top depth (rmse_top_m), labelled "(vol)" and "(top)"; a summary.json
+    written before the two definitions (no rmse_top_m) has one RMSE, of the earlier depth (the
+    top of the contiguous particle column), labelled without either,
   - front RMSE Z per front_position reference (summary.json "fronts", dam_break_flat),
   - for still-water cases (STILL_WATER_CASES) the metrics of scripts/still_water_metrics.py,
     recomputed from the run's snapshots, H = the case's [[fluid]] level,
@@ -166,12 +169,17 @@ def add_metric(run, label, value, unit="", plot=True):
 def collect_metrics(run):
     s = run["summary"] or {}
     for g in s.get("gauges") or []:
-        if "rmse_m" in g:
-            ref = g.get("reference_label") or "reference"
-            add_metric(run, f"gauge {g.get('name')} RMSE vs {ref}", g.get("rmse_m"), "m")
-        else:
-            run["notes"].append(f"gauge {g.get('name')}: no reference (max depth "
+        name = g.get("name")
+        if "rmse_m" not in g:
+            run["notes"].append(f"gauge {name}: no reference (max depth "
                                 f"{fmt(g.get('max_depth_m'))} m)")
+            continue
+        ref = g.get("reference_label") or "reference"
+        if "rmse_top_m" in g:
+            add_metric(run, f"gauge {name} RMSE (vol) vs {ref}", g.get("rmse_m"), "m")
+            add_metric(run, f"gauge {name} RMSE (top) vs {ref}", g.get("rmse_top_m"), "m")
+        else:  # written before the two definitions: rmse_m is of the column-top depth
+            add_metric(run, f"gauge {name} RMSE vs {ref}", g.get("rmse_m"), "m")
     for f in s.get("fronts") or []:
         add_metric(run, f"front RMSE Z vs {f.get('reference_label')}", f.get("rmse_Z"))
     if run["case"] in STILL_WATER_CASES:

@@ -7,7 +7,10 @@ REPORT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "s
                       "report.py")
 
 
-def summary(case, particles, steps, wall, rmse, status="completed", last=1.0, **extra):
+def summary(case, particles, steps, wall, rmse, status="completed", last=1.0, rmse_top=None,
+            **extra):
+    """A summary.json; with rmse_top, as the postprocessor writes it since the gauges have two
+    depths (vol: rmse_m, top: rmse_top_m), else as before (one rmse_m)."""
     s = {"case": case, "status": status, "snapshots": 11, "first_time_s": 0, "last_time_s": last,
          "fluid_particles": particles, "steps": steps, "wall_seconds": wall,
          "particle_steps_per_second": particles * steps / wall, "ppe_solve_share": 0.25,
@@ -17,6 +20,8 @@ def summary(case, particles, steps, wall, rmse, status="completed", last=1.0, **
                      "arrival_exp_s": 0.5},
                     {"name": "G2", "x_m": 2.0, "max_depth_m": 0.1, "arrival_sim_s": None}],
          "column_width_m": None, "fronts": []}
+    if rmse_top is not None:
+        s["gauges"][0].update(depth_definition="vol", rmse_top_m=rmse_top, mean_diff_top_m=0.01)
     s.update(extra)
     return s
 
@@ -57,7 +62,8 @@ class ReportTest(unittest.TestCase):
                  "(1.0 s wall, 2e4 particle-steps/s); wall corrections 0\n")]:
             os.makedirs(os.path.join(runs, name))
             with open(os.path.join(runs, name, "summary.json"), "w") as f:
-                json.dump(summary("basin", 500, 80, 1.0, 0.02), f)
+                json.dump(summary("basin", 500, 80, 1.0, 0.02,
+                                  rmse_top=0.03 if name == "basin-0.1-t1" else None), f)
             with open(os.path.join(runs, name, "solve.log"), "w") as f:
                 f.write(log)
         for case in ("flume", "unrun_case", "cavity"):
@@ -98,6 +104,16 @@ class ReportTest(unittest.TestCase):
         self.assertIn("gauge G2: no reference", metric)
         self.assertIn("gauge G1 RMSE vs measured = 0.006 m", self.row("flume-0.01-t1")[10])
 
+    def test_both_gauge_depths_and_an_older_summary(self):
+        metric = self.row("basin-0.1-t1")[10]
+        self.assertIn("gauge G1 RMSE (vol) vs measured = 0.02 m", metric)
+        self.assertIn("gauge G1 RMSE (top) vs measured = 0.03 m", metric)
+        # An older summary.json (no rmse_top_m) keeps its one RMSE, with no definition claimed.
+        older = self.row("basin-0.2-t1")[10]
+        self.assertIn("gauge G1 RMSE vs measured = 0.02 m", older)
+        self.assertNotIn("(vol)", older)
+        self.assertNotIn("(top)", older)
+
     def test_rows_sorted_coarse_first(self):
         order = [k for k in self.rows if "flume-" in k]
         self.assertEqual([k.split("`")[1] for k in order],
@@ -127,9 +143,9 @@ class ReportTest(unittest.TestCase):
             self.row("basin-0.2-t1")
         self.assertEqual((particles, steps, wall, threads, rate), ("500", "80", "—", "2", "—"))
         self.assertIn("a part has no summary line", metric)
-        with open(os.path.join(self.out, "plots", "basin.dat")) as f:  # basin-0.1's point alone
+        with open(os.path.join(self.out, "plots", "basin.dat")) as f:  # basin-0.1's points alone
             points = [l.split() for l in f if l.strip() and not l.startswith("#")]
-        self.assertEqual(points, [["31", "0.02", "0.1"]])
+        self.assertEqual(points, [["31", "0.02", "0.1"], ["31", "0.03", "0.1"]])  # vol, top
 
     def readme(self, case):
         with open(os.path.join(self.geo, case, "README.md")) as f:

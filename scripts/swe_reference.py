@@ -6,7 +6,8 @@ bed, with its Manning friction, against the same measured gauge depths as the pa
                    [--out GAUGES.csv] [--windows SECONDS] [--run OUT]
 
 With --windows the error is also given per time window. With --run a particle run's
-OUT/gauges.csv is scored too, on the same measured points (those inside the time both cover).
+OUT/gauges.csv is scored too, on the same measured points (those inside the time both cover): its
+<name>_depth_m columns, the vol depth (bfsph-postprocess; older runs' column-top depth).
 
 Shallow water is the model the measured dam-break flume cases are usually validated with (and
 the one a flume's Manning n belongs to). What it reaches against the data is a yardstick for the

@@ -107,8 +107,11 @@ void plot_series(const fs::path& dir, const std::string& name, const std::string
     write_text_atomically(
         dir / (ref + ".dat"),
         series_data(measured[k].series, columns + " (" + measured[k].label + ")"));
+    // Colours set, not gnuplot's next in turn: its third is the blue of the simulated curves.
+    static constexpr const char* colours[] = {"#009e73", "#e69f00", "#d55e00"};
     gp << ", \\\n     \"" << ref << ".dat\" using 1:2 with points pt " << 7 + 2 * (k % 3)
-       << " ps 0.8 title " << gp_text(measured[k].label) << " noenhanced";
+       << " ps 0.8 lc rgb \"" << colours[k % 3] << "\" title " << gp_text(measured[k].label)
+       << " noenhanced";
   }
   gp << "\n";
   write_text_atomically(dir / (name + ".gp"), gp.str());

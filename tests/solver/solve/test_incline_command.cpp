@@ -1,0 +1,95 @@
+// Exact answers over a sloping bed, through the real commands: a block of water released on a
+// uniform frictionless incline. Whatever the block does inside (its ends collapse), the bed pushes
+// only along its normal and the free surface not at all, so its centre of mass accelerates at
+// exactly g sin θ along the slope; and the water is incompressible, so its interior density stays.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/run_files.hpp"
+#include "run_command.hpp"
+#include "temp_dir.hpp"
+
+namespace bfsph::solver {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::quoted;
+using testing::run_command;
+
+struct InclineRun {
+  double acceleration = 0;  // least-squares slope of the mean along-slope velocity [m/s²]
+  double end_time = 0;      // of the last snapshot
+  std::string log;
+};
+
+// A 1 m × 0.2 m (vertical) block on the bed z = −s x, 2.5 m from either wall of an 8 m tank, for
+// `end` seconds (its uphill end runs back about 2 √(g H) t, so it reaches no wall).
+InclineRun release_block(const testing::TempDir& dir, double slope, double end,
+                         const std::string& sets = "") {
+  std::ostringstream bed, toml;
+  bed << "x,z\n0,0\n8," << -8 * slope << "\n";
+  dir.write("bed.csv", bed.str());
+  const auto y = [slope](double x, double above) { return -slope * x + above; };
+  toml << "[case]\nname = \"incline_block\"\n"
+       << "[geometry]\nbottom = \"bed.csv\"\nx_min = 0.0\nx_max = 8.0\nheight = 0.6\n"
+       << "[particles]\ndx = 0.02\n"
+       << "[time]\nend = " << end << "\noutput_interval = 0.025\n"
+       << "[[fluid]]\ntype = \"polygon\"\npoints = [[2.5, " << y(2.5, -1) << "], [3.5, "
+       << y(3.5, -1) << "], [3.5, " << y(3.5, 0.2) << "], [2.5, " << y(2.5, 0.2) << "]]\n";
+  const auto case_file = dir.write("case.toml", toml.str());
+  const auto out = dir.path() / "out";
+  const auto pre = run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " " +
+                               sets + " -o " + quoted(out));
+  EXPECT_EQ(pre.status, 0) << pre.output;
+  run_command(std::string(BFSPH_SOLVE) + " " + quoted(out) + " --quiet --threads 1");
+  InclineRun r;
+  r.log = testing::read_file_bytes(out / "solve.log");
+  const double norm = std::hypot(1.0, slope);
+  std::vector<double> t, along;
+  for (const auto& p : list_snapshots(out)) {
+    const auto s = read_snapshot(p);
+    if (s.time == 0) continue;  // the seeding: u = 0 before the first step
+    double sum = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) sum += (s.u[i] - slope * s.v[i]) / norm;
+    t.push_back(s.time);
+    along.push_back(sum / static_cast<double>(s.size()));  // equal volumes: a polygon's lattice
+    r.end_time = s.time;
+  }
+  if (t.size() < 2) return r;
+  double tm = 0, um = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) tm += t[k] / t.size(), um += along[k] / t.size();
+  double num = 0, den = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    num += (t[k] - tm) * (along[k] - um);
+    den += (t[k] - tm) * (t[k] - tm);
+  }
+  r.acceleration = num / den;
+  return r;
+}
+
+class InclineBlock : public ::testing::TestWithParam<double> {};
+
+// The pressure step, corrector included, is what moves the centre of mass: the measured values
+// are in docs/decisions.md.
+TEST_P(InclineBlock, CentreOfMassAcceleratesAtGSinTheta) {
+  const double slope = GetParam();
+  testing::TempDir dir;
+  const auto run = release_block(dir, slope, 0.3);
+  const double exact = 9.81 * slope / std::hypot(1.0, slope);
+  std::cout << "slope " << slope << ": a = " << run.acceleration << " m/s², g sin θ = " << exact
+            << " (" << 100 * (run.acceleration / exact - 1) << " %)\n";
+  EXPECT_NEAR(run.end_time, 0.3, 1e-9) << run.log;
+  EXPECT_NEAR(run.acceleration / exact, 1.0, 0.03)
+      << "a = " << run.acceleration << " m/s², g sin θ = " << exact;
+}
+
+INSTANTIATE_TEST_SUITE_P(Slopes, InclineBlock, ::testing::Values(0.05, 0.2, 0.5, 1.0));
+
+}  // namespace
+}  // namespace bfsph::solver

@@ -12,6 +12,8 @@
 #   make fuzz [FUZZ_SECONDS=60]   libFuzzer on the case-file and bed-table parsers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
 #   make hard-cases           the hard cases of issue #7 (opt-in, long) -> reports/hard_cases.md
+#   make peer-cadam [PEER_BED=smooth|staircase PEER_TEND=<s> PEER_OUT=<dir>]   the PySPH peer on
+#                             CADAM, scored as bfsph's gauges are (opt-in; needs python3-pysph)
 #   make new-case NAME=<name> BED=<profile.csv or CAD file>   scaffold geometries/<name>/
 #   make bench [BENCH_ARGS=]  solver performance, 10^4..10^6 particles -> reports/performance.*
 #                             (BENCH_ARGS=--quick: three small sizes; --profile: a perf profile;
@@ -26,7 +28,7 @@ BIN := $(BUILD)/bin
 HARD_CASES := steep_bump dam_break_overturning cadam_long lee_wet_dry noisy_bathymetry basin_million
 CASES := $(filter-out $(HARD_CASES) bench_basin,$(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml))))
 
-.PHONY: deps configure build test demo case cases hard-cases bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
+.PHONY: deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -89,6 +91,16 @@ fuzz: deps
 # The validation report of whatever is in runs/ (no build needed: reads the run folders).
 report:
 	@/usr/bin/python3 scripts/report.py --runs runs --geometries geometries --out reports --skip-cases "$(HARD_CASES) bench_basin"
+
+# Opt-in: the peer code (PySPH EDAC) on the CADAM sill case, its gauges scored as bfsph's are
+# (scripts/peer_cadam/; needs python3-pysph, which nothing installs): e.g.
+#   make peer-cadam PEER_OUT=runs/peer-smooth-0.04 PEER_BED=smooth PEER_TEND=12
+PEER_OUT ?= runs/peer-cadam
+PEER_DX ?= 0.04
+PEER_TEND ?= 12
+PEER_BED ?= smooth
+peer-cadam:
+	@bash scripts/peer_cadam/run.sh $(PEER_OUT) $(PEER_DX) $(PEER_TEND) $(PEER_BED) $(JOBS)
 
 # Opt-in (hours on 2 cores if nothing stops early): every hard case of issue #7 at its own dx,
 # each held to its [guard] limits, then their table -> reports/hard_cases.md.

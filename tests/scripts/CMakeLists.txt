@@ -22,3 +22,6 @@ set_tests_properties(scripts.swe_reference PROPERTIES TIMEOUT 60)
 add_test(NAME scripts.reference_spread
   COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_spread.py)
 set_tests_properties(scripts.reference_spread PROPERTIES TIMEOUT 60)
+add_test(NAME scripts.peer_cadam
+  COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_peer_cadam.py)
+set_tests_properties(scripts.peer_cadam PROPERTIES TIMEOUT 60)

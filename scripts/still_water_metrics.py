@@ -2,10 +2,12 @@
 """Still-water metrics of a bfsph run, over every snapshot after t = 0: max particle speed over
 sqrt(gH), max |p - rho g (H - y)| over rho g H for particles off the surface and more than
 `margin` from the side walls, the spread of the surface particles' heights, and the lowest zeta.
-Usage: still_water_metrics.py OUT H [margin=0.1]. Exit 1 if a target of the solver issue fails
-(speed < 1 % sqrt(gH), pressure within 2 % of rho g H, surface flat within dx/2, zeta > 0).
+Usage: still_water_metrics.py OUT H [margin=0.1] [--every S]. Exit 1 if a target of the solver
+issue fails (speed < 1 % sqrt(gH), pressure within 2 % of rho g H, surface flat within dx/2,
+zeta > 0). --every S also prints, every S seconds, the largest speed, where it is and its growth
+rate since the line before (a mode that grows from round-off shows as a steady rate).
 Importable: metrics(OUT, H, margin) returns the numbers (scripts/report.py uses it)."""
-import sys
+import argparse, sys
 import h5py, numpy as np
 
 from snapshots import snapshot_files
@@ -44,9 +46,42 @@ def metrics(out, H, margin=0.1):
     return worst
 
 
+def speed_series(out, H, every):
+    """(t, max |u|/sqrt(gH), x, zeta, on the surface) of the fastest particle, every `every` s."""
+    rows = []
+    for f in snapshot_files(out):
+        with h5py.File(f, "r") as s:
+            t = float(s.attrs["time"])
+            k = round(t / every)
+            if t == 0 or abs(t - k * every) > 1e-6 * max(1.0, t):
+                continue
+            speed = np.hypot(s["u"][:].astype(float), s["v"][:].astype(float))
+            i = int(np.argmax(speed))
+            rows.append((t, speed[i] / np.sqrt(G * H), float(s["x"][i]), float(s["zeta"][i]),
+                         bool(s["free_surface"][i])))
+    return rows
+
+
 def main(argv):
-    out, H = argv[1], float(argv[2])
-    margin = float(argv[3]) if len(argv) > 3 else 0.1
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out", help="a run folder (OUT/case.h5, OUT/snapshots)")
+    ap.add_argument("H", type=float, help="still-water depth [m]")
+    ap.add_argument("margin", type=float, nargs="?", default=0.1,
+                    help="distance from the side walls left out of the pressure check [m]")
+    ap.add_argument("--every", type=float, help="print the largest speed every this many s")
+    a = ap.parse_args(argv[1:])
+    out, H, margin = a.out, a.H, a.margin
+    if a.every is not None:
+        if not a.every > 0:
+            ap.error("--every must be a positive number of seconds")
+        last = None
+        for t, speed, x, zeta, surface in speed_series(out, H, a.every):
+            rate = (f", growth {np.log(speed / last[1]) / (t - last[0]):+.2f} /s"
+                    if last and speed > 0 and last[1] > 0 else "")
+            print(f"t = {t:g} s: max |u|/sqrt(gH) = {speed:.2e} at x = {x:.3f} m, "
+                  f"zeta = {zeta:.3f} m{' (surface)' if surface else ''}{rate}")
+            last = (t, speed)
     m = metrics(out, H, margin)
     print(f"snapshots {m['snapshots']} to t = {m['t_end']:g} s, dx = {m['dx']:g} m: "
           f"max |u|/sqrt(gH) = {m['speed']:.2e}, "

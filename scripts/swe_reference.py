@@ -226,6 +226,16 @@ def read_run_gauges(folder, names):
     return cols[0], dict(zip(names, cols[1:]))
 
 
+# A bore at a gauge: the first sample at or above this depth (as scripts/peer_cadam/gauges.py).
+BORE_DEPTH = 0.25
+
+
+def first_time_at(t, depth, level):
+    """'T s' of the first sample with depth >= level, or 'never'."""
+    hit = np.nonzero(np.asarray(depth) >= level)[0]
+    return f"{t[hit[0]]:.2f} s" if hit.size else "never"
+
+
 def gauge_errors(case, t, depths, span):
     """Per referenced gauge: (points, RMSE, mean difference, arrival) over the measured points
     inside `span`; arrival = first depth above 0.02 m (as summary.json)."""
@@ -312,7 +322,8 @@ def main(argv):
         print(f"shallow water, dx = {a.dx} m, Manning n = {n}, to {end} s")
         for name, (points, rmse, bias, arrival) in gauge_errors(case, t, depths, span).items():
             print(f"  {name}: RMSE {rmse:.4f} m over {points} points, mean difference "
-                  f"{bias:+.4f} m, arrival {arrival:.2f} s")
+                  f"{bias:+.4f} m, arrival {arrival:.2f} s, bore >= {BORE_DEPTH} m at "
+                  f"{first_time_at(t, depths[name], BORE_DEPTH)}")
         if a.windows:
             for name, rows in window_errors(case, t, depths, a.windows, span).items():
                 print(f"  {name} by window: start [s], points, RMSE shallow water [m]"

@@ -98,12 +98,19 @@ class SweReferenceTest(unittest.TestCase):
         self.assertLess(fronts[0], 19)  # the frictionless front is still inside the channel
         self.assertLess(fronts[1], fronts[0] - 0.5)
 
+    def test_first_time_at_a_depth(self):
+        t = np.array([0.0, 0.5, 1.0, 1.5])
+        self.assertEqual(swe.first_time_at(t, [0.1, 0.2, 0.25, 0.3], 0.25), "1.00 s")
+        self.assertEqual(swe.first_time_at(t, [0.1, 0.2, 0.2, 0.1], 0.25), "never")
+
     def test_cadam_case_against_its_data(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "g.csv")
             r = cadam(self, "--end", "6", "--out", out, "--windows", "2")
             self.assertIn("G10: RMSE", r.stdout)
             self.assertIn("G20 by window", r.stdout)
+            # with the flume's friction the bore reaches G20 at 7.5 s, after these 6 s
+            self.assertRegex(r.stdout, r"  G20: .*, bore >= 0.25 m at never")
             rows = np.loadtxt(out, delimiter=",", skiprows=1)
             self.assertEqual(rows.shape[1], 5)  # t and four gauges
             self.assertAlmostEqual(rows[-1, 0], 6.0)

@@ -96,6 +96,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
   adjoint_divergence_ = c.ppe.divergence == "adjoint";
   morris_laplacian_ = c.ppe.laplacian == "morris";
   momentum_surface_pressure_ = c.free_surface.pressure == "momentum";
+  predicted_surface_level_ = c.free_surface.level == "predicted";
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
 
   if (options_.restart) {
@@ -449,6 +450,9 @@ void Solver::solve_pressure(double dt) {
   auto& pa = state_.particles;
   {
     auto t = timers_.scope("ppe_assembly");
+    if (predicted_surface_level_)
+      advance_surface_level(state_.free_surface, v_star_, constants_.rho * constants_.g, dt,
+                            surface_pressure_);
     const PpeInputs in{pa.kind,
                        state_.free_surface,
                        surface_pressure_,

@@ -98,6 +98,7 @@ class Solver {
   bool adjoint_divergence_ = false;                  // ppe.divergence = "adjoint"
   bool morris_laplacian_ = false;                    // ppe.laplacian = "morris"
   bool momentum_surface_pressure_ = false;           // free_surface.pressure = "momentum"
+  bool predicted_surface_level_ = true;              // free_surface.level = "predicted"
   ClosedDomainPpe closed_ppe_;
   SparseMatrix ppe_matrix_;
   Eigen::VectorXd ppe_rhs_, ppe_solution_;

@@ -206,7 +206,12 @@ const ParameterTable<FreeSurfaceConfig>& free_surface_table() {
                   "Dirichlet pressure at a surface particle, half its cell (d) below the "
                   "surface: hydrostatic rho g d (less as the surface tilts), or momentum: rho d "
                   "(g n_y + a.n), the normal pressure gradient of the particle's momentum "
-                  "balance with its last step's acceleration a (zero in free fall)");
+                  "balance with its last step's acceleration a (zero in free fall)")
+          .choice("level", &FreeSurfaceConfig::level, "predicted", {"predicted", "current"},
+                  "where the surface is when the Dirichlet value is taken: at the height the "
+                  "particle reaches by the end of the step (y + dt v*, the pressure is of "
+                  "step n+1), or at its height at the start (a lag that lets grid-scale surface "
+                  "waves grow)");
   return t;
 }
 

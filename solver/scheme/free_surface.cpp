@@ -136,4 +136,14 @@ void surface_depth(std::span<const double> volume, double dx, FreeSurface& fs) {
   }
 }
 
+void advance_surface_level(std::span<const std::int32_t> free_surface, std::span<const double> v,
+                           double rho_g, double dt, std::span<double> surface_q) {
+  const auto n = static_cast<std::int64_t>(free_surface.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    if (free_surface[i]) surface_q[i] += rho_g * dt * v[i];
+  }
+}
+
 }  // namespace bfsph::solver

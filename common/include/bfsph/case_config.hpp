@@ -74,6 +74,7 @@ struct FreeSurfaceConfig {
   double gradient_threshold = 0.3;
   double open_sector = 90;  // degrees
   std::string pressure;     // hydrostatic | momentum
+  std::string level;        // predicted | current
 };
 
 struct ShiftingConfig {

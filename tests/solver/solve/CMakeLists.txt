@@ -8,7 +8,7 @@ bfsph_add_test(test_cavity_command test_cavity_command.cpp)
 target_link_libraries(test_cavity_command PRIVATE bfsph_solver_io bfsph_common)
 bfsph_runs_commands(test_cavity_command preprocess solve postprocess)
 
-# Exact answers over a sloping bed: a block released on a frictionless incline.
-bfsph_add_test(test_incline_command test_incline_command.cpp)
-target_link_libraries(test_incline_command PRIVATE bfsph_solver_io bfsph_common)
-bfsph_runs_commands(test_incline_command preprocess solve)
+# Exact answers: a block released on a frictionless incline, a standing wave in a tank.
+bfsph_add_test(test_exact_solutions_command test_exact_solutions_command.cpp)
+target_link_libraries(test_exact_solutions_command PRIVATE bfsph_solver_io bfsph_common)
+bfsph_runs_commands(test_exact_solutions_command preprocess solve)

@@ -178,6 +178,62 @@ TEST(SolveCommand, StillWaterOverTheBumpStaysAtRest) {
   expect_still_water_at_rest(out, 0.3, 11);
 }
 
+// Kinetic + potential energy of a snapshot's fluid, with each particle's volume from case.h5.
+double mechanical_energy(const Snapshot& s, const CaseData& data) {
+  const double rho = 1000, g = 9.81;
+  std::vector<std::pair<std::int64_t, double>> volume;
+  for (std::size_t i = 0; i < data.particles.size(); ++i)
+    if (data.particles.kind[i] == 0)
+      volume.emplace_back(data.particles.id[i], data.particles.volume[i]);
+  std::sort(volume.begin(), volume.end());
+  double e = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto it = std::lower_bound(volume.begin(), volume.end(), std::make_pair(s.id[i], -1.0));
+    e += rho * it->second * (0.5 * (s.u[i] * s.u[i] + s.v[i] * s.v[i]) + g * s.y[i]);
+  }
+  return e;
+}
+
+// Issue #24's test of the pressure step at rest: two minutes of still water over the bump, every
+// snapshot at rest to 1e-6 √(gH), its energy within 1e-6 of E(0). The surface condition taken a
+// step late (the next test) makes this grow from round-off to 0.3 √(gH) by 16 s.
+TEST(SolveCommand, StillWaterOverTheBumpStaysAtRestForTwoMinutes) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto pre =
+      preprocess(library_case("still_water_bump"), out, {"time.end=120", "time.output_interval=2"});
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  const auto r = solve(out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  expect_still_water_at_rest(out, 0.3, 61);
+  const auto data = read_case_file(out / "case.h5");
+  const auto snaps = read_all_snapshots(out);
+  ASSERT_FALSE(snaps.empty());
+  const double e0 = mechanical_energy(snaps.front(), data);
+  for (const auto& s : snaps)
+    EXPECT_LT(std::abs(mechanical_energy(s, data) - e0), 1e-6 * e0) << "t = " << s.time;
+}
+
+TEST(SolveCommand, StillWaterOverTheBumpGrowsWithTheSurfaceConditionOfTheStepBefore) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto pre =
+      preprocess(library_case("still_water_bump"), out,
+                 {"time.end=14", "time.output_interval=2", "free_surface.level=\"current\""});
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  ASSERT_EQ(solve(out).status, 0);
+  const auto snaps = read_all_snapshots(out);
+  ASSERT_EQ(snaps.size(), 8u);
+  const auto max_speed = [](const Snapshot& s) {
+    double m = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) m = std::max(m, std::hypot(s.u[i], s.v[i]));
+    return m;
+  };
+  // It grows at about 1.5 /s (docs/decisions.md): from 6 s to 14 s by some 1e5.
+  EXPECT_GT(max_speed(snaps[7]), 1e-6 * std::sqrt(9.81 * 0.3));
+  EXPECT_GT(max_speed(snaps[7]), 100 * max_speed(snaps[3]));
+}
+
 // a = 0 at rest: the momentum surface pressure is the hydrostatic one there.
 TEST(SolveCommand, StillWaterOverTheBumpStaysAtRestWithTheMomentumSurfacePressure) {
   testing::TempDir dir;

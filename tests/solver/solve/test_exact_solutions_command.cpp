@@ -1,9 +1,10 @@
-// Exact answers over a sloping bed, through the real commands: a block of water released on a
-// uniform frictionless incline. Whatever the block does inside (its ends collapse), the bed pushes
-// only along its normal and the free surface not at all, so its centre of mass accelerates at
-// exactly g sin θ along the slope; and the water is incompressible, so its interior density stays.
+// Exact answers through the real commands. A block of water released on a uniform frictionless
+// incline: whatever the block does inside (its ends collapse), the bed pushes only along its
+// normal and the free surface not at all, so its centre of mass accelerates at exactly g sin θ
+// along the slope. And a standing wave in a closed tank: linear theory's period, no growth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -90,6 +91,51 @@ TEST_P(InclineBlock, CentreOfMassAcceleratesAtGSinTheta) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Slopes, InclineBlock, ::testing::Values(0.05, 0.2, 0.5, 1.0));
+
+// The first sloshing mode of a 2 m tank of depth 0.3 m, released from a tilted surface (±0.01 m,
+// linear): ω² = g k tanh(k H), k = π / L, a period of 2.415 s. Measured 2026-12-22 (printed with
+// ctest -V): 2.49 s (+3.1 %), high waters 7.1, 7.7 and 6.7 mm.
+TEST(StandingWave, SloshesAtLinearTheorysPeriodWithoutGrowing) {
+  testing::TempDir dir;
+  dir.write("bed.csv", "x,z\n0,0\n2,0\n");
+  const auto case_file =
+      dir.write("case.toml",
+                "[case]\nname = \"standing_wave\"\n"
+                "[geometry]\nbottom = \"bed.csv\"\nx_min = 0.0\nx_max = 2.0\nheight = 0.5\n"
+                "[particles]\ndx = 0.02\n[time]\nend = 7.5\noutput_interval = 0.02\n"
+                "[[fluid]]\ntype = \"polygon\"\npoints = [[0.0, -0.1], [2.0, -0.1], [2.0, 0.29], "
+                "[0.0, 0.31]]\n");
+  const auto out = dir.path() / "out";
+  const auto pre =
+      run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " -o " + quoted(out));
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  ASSERT_EQ(
+      run_command(std::string(BFSPH_SOLVE) + " " + quoted(out) + " --quiet --threads 1").status, 0);
+  // The surface at the left wall: the highest particle of the wall column.
+  std::vector<double> t, top;
+  for (const auto& p : list_snapshots(out)) {
+    const auto s = read_snapshot(p);
+    double y = -1;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.x[i] < 0.05) y = std::max(y, s.y[i]);
+    t.push_back(s.time);
+    top.push_back(y);
+  }
+  double mean = 0;
+  for (double y : top) mean += y / static_cast<double>(top.size());
+  std::vector<double> peak_t, peak;
+  for (std::size_t k = 1; k + 1 < top.size(); ++k)
+    if (top[k] - mean > 0.004 && top[k] > top[k - 1] && top[k] >= top[k + 1])
+      peak_t.push_back(t[k]), peak.push_back(top[k] - mean);
+  ASSERT_EQ(peak.size(), 3u) << "the left wall's high waters";
+  const double period = (peak_t.back() - peak_t.front()) / 2;
+  const double k = M_PI / 2.0, exact = 2 * M_PI / std::sqrt(9.81 * k * std::tanh(k * 0.3));
+  std::cout << "period " << period << " s, linear theory " << exact << " s; high waters " << peak[0]
+            << ", " << peak[1] << ", " << peak[2] << " m\n";
+  EXPECT_NEAR(period / exact, 1.0, 0.04);
+  EXPECT_LT(peak[2], 1.1 * peak[0]) << "the wave grows";
+  EXPECT_GT(peak[2], 0.7 * peak[0]) << "the wave is damped";
+}
 
 }  // namespace
 }  // namespace bfsph::solver

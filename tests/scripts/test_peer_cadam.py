@@ -28,13 +28,15 @@ class GaugesTest(unittest.TestCase):
             np.savetxt(path, series, delimiter=",", header="t_s,G10_top,G10_vol,G20_top,G20_vol",
                        comments="")
             out = subprocess.run([sys.executable, os.path.join(PEER, "gauges.py"), "csv", path,
-                                  "0.04"], capture_output=True, text=True, check=True).stdout
+                                  "0.04", "--window", "0", "41"], capture_output=True, text=True,
+                                 check=True).stdout
         _, h10 = measured("G10")
         rmse_top = np.sqrt(np.mean((0.2 - h10) ** 2))
         rmse_vol = np.sqrt(np.mean((0.1 - h10) ** 2))
         line = [l for l in out.splitlines() if l.startswith("G10")][0]
         self.assertIn(f"top RMSE {rmse_top:.4f} m, bore >= 0.25 m at never", line)
         self.assertIn(f"vol RMSE {rmse_vol:.4f} m", line)
+        self.assertIn(f"vol RMSE 0-41 s {rmse_vol:.4f} m", line)  # the window holds every point
         line = [l for l in out.splitlines() if l.startswith("G20")][0]
         self.assertIn("top RMSE", line)
         self.assertIn("bore >= 0.25 m at 7.00 s", line)

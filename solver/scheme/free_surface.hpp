@@ -41,15 +41,16 @@ void no_free_surface(std::size_t n, FreeSurface& out);
 // outward normal. Seeded columns end exactly on the water surface, so still water starts exactly
 // hydrostatic; and the value belongs to the particle alone — a Dirichlet value that fell as a
 // particle rose (e.g. a distance to a surface fitted through its neighbours) would feed back into
-// an instability, where this one is as neutral as p = 0 once it is taken at the particle's height
-// at the end of the step (advance_surface_level).
+// an instability, where this one is as neutral as p = 0 on a flat bed (over a slope it is not:
+// docs/decisions.md).
 void surface_depth(std::span<const double> volume, double dx, FreeSurface& fs);
 
 // The Dirichlet value of q = p + ρ g y at a surface particle is for the end of the step (the
 // pressure the projection solves for is pⁿ⁺¹), so it takes the height the particle will have
 // then, y + Δt v*, not its height now. Taken at yⁿ, the surface condition lags the motion by a
 // step, and grid-scale surface waves over a sloping bed grow from round-off (still water over
-// the bump: 1.5 /s at Δt = 0.01 s, docs/decisions.md).
+// the bump: 1.5 /s at Δt = 0.01 s, docs/decisions.md). Taken here it damps them at O(Δt); a
+// slower growth of spatial origin is still there underneath at small Δt (the same record).
 void advance_surface_level(std::span<const std::int32_t> free_surface, std::span<const double> v,
                            double rho_g, double dt, std::span<double> surface_q);
 

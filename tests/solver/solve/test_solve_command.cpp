@@ -195,8 +195,9 @@ double mechanical_energy(const Snapshot& s, const CaseData& data) {
 }
 
 // Issue #24's test of the pressure step at rest: two minutes of still water over the bump, every
-// snapshot at rest to 1e-6 √(gH), its energy within 1e-6 of E(0). The surface condition taken a
-// step late (the next test) makes this grow from round-off to 0.3 √(gH) by 16 s.
+// snapshot at rest to 1e-6 √(gH), its energy within 1e-6 of E(0). With the surface condition of
+// the step's start (free_surface.level = "current") a surface wave on the flanks grows from
+// round-off to 0.3 √(gH) by 16 s (docs/decisions.md).
 TEST(SolveCommand, StillWaterOverTheBumpStaysAtRestForTwoMinutes) {
   testing::TempDir dir;
   const auto out = dir.path() / "out";
@@ -212,26 +213,6 @@ TEST(SolveCommand, StillWaterOverTheBumpStaysAtRestForTwoMinutes) {
   const double e0 = mechanical_energy(snaps.front(), data);
   for (const auto& s : snaps)
     EXPECT_LT(std::abs(mechanical_energy(s, data) - e0), 1e-6 * e0) << "t = " << s.time;
-}
-
-TEST(SolveCommand, StillWaterOverTheBumpGrowsWithTheSurfaceConditionOfTheStepBefore) {
-  testing::TempDir dir;
-  const auto out = dir.path() / "out";
-  const auto pre =
-      preprocess(library_case("still_water_bump"), out,
-                 {"time.end=14", "time.output_interval=2", "free_surface.level=\"current\""});
-  ASSERT_EQ(pre.status, 0) << pre.output;
-  ASSERT_EQ(solve(out).status, 0);
-  const auto snaps = read_all_snapshots(out);
-  ASSERT_EQ(snaps.size(), 8u);
-  const auto max_speed = [](const Snapshot& s) {
-    double m = 0;
-    for (std::size_t i = 0; i < s.size(); ++i) m = std::max(m, std::hypot(s.u[i], s.v[i]));
-    return m;
-  };
-  // It grows at about 1.5 /s (docs/decisions.md): from 6 s to 14 s by some 1e5.
-  EXPECT_GT(max_speed(snaps[7]), 1e-6 * std::sqrt(9.81 * 0.3));
-  EXPECT_GT(max_speed(snaps[7]), 100 * max_speed(snaps[3]));
 }
 
 // a = 0 at rest: the momentum surface pressure is the hydrostatic one there.

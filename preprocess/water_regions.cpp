@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "bfsph/error.hpp"
 
@@ -50,14 +51,34 @@ Polygon region_polygon(const FluidRegionConfig& f, double y_floor) {
   return poly;
 }
 
+// The shoelace sum in doubles over the vertices' approximations. Polygon_2::area() would sum in
+// Epeck's lazy-exact numbers instead: a DAG as deep as the polygon has vertices, whose destructor
+// recurses to that depth and overflows the stack for a polygon of a few 10^5 vertices (a long
+// reach or a small smoothing length samples the bed that finely). The loop needs constant stack
+// at any size, and the area is only reported and compared with 0, so doubles suffice.
+double ring_area(const Polygon& poly) {
+  if (poly.size() < 3) return 0;
+  double twice = 0;
+  double ax = CGAL::to_double(poly.vertices_begin()->x());
+  double ay = CGAL::to_double(poly.vertices_begin()->y());
+  const double x0 = ax, y0 = ay;
+  for (auto v = std::next(poly.vertices_begin()); v != poly.vertices_end(); ++v) {
+    const double bx = CGAL::to_double(v->x()), by = CGAL::to_double(v->y());
+    twice += ax * by - bx * ay;
+    ax = bx;
+    ay = by;
+  }
+  twice += ax * y0 - x0 * ay;
+  return 0.5 * twice;
+}
+
 double area_of(const PolygonSet& set) {
   std::vector<PolygonWithHoles> parts;
   set.polygons_with_holes(std::back_inserter(parts));
   double area = 0;
   for (const auto& part : parts) {
-    area += CGAL::to_double(part.outer_boundary().area());
-    for (auto h = part.holes_begin(); h != part.holes_end(); ++h)
-      area -= std::abs(CGAL::to_double(h->area()));
+    area += std::abs(ring_area(part.outer_boundary()));
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) area -= std::abs(ring_area(*h));
   }
   return area;
 }
@@ -95,7 +116,8 @@ WaterRegions build_water_regions(const CaseConfig& config, const CubicSpline& be
     clipped.intersection(domain);
     const double area = area_of(clipped);
     if (!(area > 0))
-      throw InputError(f.where + ": the water region is empty after clipping (it lies below the "
+      throw InputError(f.where +
+                       ": the water region is empty after clipping (it lies below the "
                        "bed, outside [x_min, x_max], or under its own level)");
     out.region_area.push_back(area);
     joined.join(clipped);
@@ -128,7 +150,7 @@ std::vector<std::vector<double>> column_crossings(const WaterRegions& water,
       for (auto it = first; it != last; ++it) {
         const double t = (*it - a[0]) / (b[0] - a[0]);
         crossings[static_cast<std::size_t>(it - columns.begin())].push_back(a[1] +
-                                                                           t * (b[1] - a[1]));
+                                                                            t * (b[1] - a[1]));
       }
     }
   }

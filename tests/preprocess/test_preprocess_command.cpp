@@ -142,6 +142,26 @@ TEST_P(BadInputCase, FailsWithOneClearMessageAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(Preprocess, BadInputCase, ::testing::ValuesIn(bad_inputs),
                          [](const auto& info) { return std::string(info.param.name); });
 
+TEST(PreprocessCommand, AFinelySampledWaterRegionNeedsNoStackInProportionToItsSize) {
+  // smoothing_length = 1e-4 samples the bed every 12.5 um: a water polygon of 4·10^4 vertices.
+  // Its area was summed in lazy-exact numbers, a DAG as deep as the polygon whose destructor
+  // recursed once per vertex: SIGSEGV at ~2.6·10^5 vertices on an 8 MB stack (a 1 400 m reach at
+  // dx = 0.02), here on a 1 MB one. The sum must take the same stack at any size.
+  testing::TempDir dir;
+  dir.write("bed.csv", "x,z\n0,0\n1,0\n");
+  std::string text = good_case;
+  text.replace(text.find("%BED%"), 5, "bed.csv");
+  const auto case_file = dir.write("case.toml", text);
+  const auto out = dir.path() / "out";
+  const auto r = testing::run_command(
+      "bash -c \"ulimit -s 1024; exec " + std::string(BFSPH_PREPROCESS) + " " +
+      testing::quoted(case_file) + " --set geometry.smoothing_length=1e-4 -o " +
+      testing::quoted(out) + "\"");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("water: area 0.15 m2"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "case.h5"));
+}
+
 TEST(PreprocessCommand, MissingCaseFileIsAnError) {
   testing::TempDir dir;
   const auto r = run_preprocess(dir.path() / "nope.toml", dir.path() / "out");

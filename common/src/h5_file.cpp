@@ -188,17 +188,68 @@ std::vector<std::int32_t> H5File::read_int32(const std::string& name) const {
   return read_raw<std::int32_t>(name, H5T_NATIVE_INT32);
 }
 
+namespace {
+
+// What bfsph writes for text (write_text, set_attribute): one fixed-length string in a scalar
+// dataspace. The only text reader of every bfsph file: anything else — a variable-length string
+// (h5py's default), an array of strings, a string of another shape — is refused in one message
+// naming the file and the object, before a byte is read (reading an array into a buffer of one
+// element overflowed the heap; a variable-length string read as fixed gave its pointer's bytes).
+// `what` names the object ("dataset /case", "attribute /:format"); `read` fills a buffer of the
+// given memory type.
+template <class Read>
+std::string read_fixed_string(const std::filesystem::path& path, const std::string& what,
+                              hid_t file_type, hid_t space, Read&& read) {
+  const std::string where = path.string() + ": " + what;
+  const std::string expected = " (bfsph writes a scalar fixed-length string)";
+  if (file_type < 0 || space < 0) throw InputError(where + ": cannot read it (corrupted?)");
+  if (H5Tget_class(file_type) != H5T_STRING) throw InputError(where + " is not text" + expected);
+  const htri_t variable = H5Tis_variable_str(file_type);
+  if (variable < 0) throw InputError(where + ": cannot read its type (corrupted?)");
+  if (variable > 0) throw InputError(where + " is a variable-length string" + expected);
+  const auto shape = H5Sget_simple_extent_type(space);
+  if (shape != H5S_SCALAR) {
+    std::string found = "a null dataspace";
+    if (shape == H5S_SIMPLE) {
+      const hssize_t n = H5Sget_simple_extent_npoints(space);
+      found = "an array of " + std::to_string(n) + " string" + (n == 1 ? "" : "s");
+    }
+    throw InputError(where + " is " + found + expected);
+  }
+  const std::size_t size = H5Tget_size(file_type);
+  if (size == 0) throw InputError(where + ": cannot read its type (corrupted?)");
+  // The memory type is built here, not taken from the file: a fixed-length C string of the same
+  // size, so the buffer and the type agree whatever padding or character set the file declares.
+  Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
+  if (mem.id < 0 || H5Tset_size(mem.id, size) < 0 || H5Tset_strpad(mem.id, H5T_STR_NULLPAD) < 0 ||
+      H5Tset_cset(mem.id, H5Tget_cset(file_type)) < 0)
+    throw InputError(where + ": cannot read its type (corrupted?)");
+  std::string out(size, '\0');
+  if (read(mem.id, out.data()) < 0) throw InputError(where + ": cannot read it (corrupted?)");
+  while (!out.empty() && out.back() == '\0') out.pop_back();
+  return out;
+}
+
+// A numeric attribute must be one value: an array would be read past the one value given.
+void require_scalar_attribute(const std::filesystem::path& path, const std::string& what,
+                              hid_t attr) {
+  Handle space{H5Aget_space(attr), H5Sclose};
+  if (space.id < 0 || H5Sget_simple_extent_type(space.id) != H5S_SCALAR)
+    throw InputError(path.string() + ": " + what +
+                     " is not a single value (bfsph writes a scalar)");
+}
+
+}  // namespace
+
 std::string H5File::read_text(const std::string& name) const {
   if (!exists(name)) throw InputError(path_.string() + ": missing dataset " + name);
   Handle set{H5Dopen2(id_, name.c_str(), H5P_DEFAULT), H5Dclose};
+  if (set.id < 0) throw InputError(path_.string() + ": cannot open dataset " + name);
   Handle type{H5Dget_type(set.id), H5Tclose};
-  if (set.id < 0 || type.id < 0 || H5Tget_class(type.id) != H5T_STRING)
-    throw InputError(path_.string() + ": " + name + " is not a text dataset");
-  std::string out(H5Tget_size(type.id), '\0');
-  if (H5Dread(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    throw InputError(path_.string() + ": cannot read " + name + " (corrupted?)");
-  while (!out.empty() && out.back() == '\0') out.pop_back();
-  return out;
+  Handle space{H5Dget_space(set.id), H5Sclose};
+  return read_fixed_string(path_, "dataset " + name, type.id, space.id, [&](hid_t mem, char* buf) {
+    return H5Dread(set.id, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+  });
 }
 
 namespace {
@@ -208,7 +259,8 @@ Handle open_attribute(hid_t file, const std::filesystem::path& path, const std::
     throw InputError(path.string() + ": missing attribute " + object + ":" + key);
   Handle attr{H5Aopen_by_name(file, object.c_str(), key.c_str(), H5P_DEFAULT, H5P_DEFAULT),
               H5Aclose};
-  if (attr.id < 0) throw InputError(path.string() + ": cannot open attribute " + key);
+  if (attr.id < 0)
+    throw InputError(path.string() + ": cannot open attribute " + object + ":" + key);
   return attr;
 }
 }  // namespace
@@ -220,39 +272,35 @@ bool H5File::has_attribute(const std::string& object, const std::string& key) co
 
 double H5File::attribute_double(const std::string& object, const std::string& key) const {
   auto attr = open_attribute(id_, path_, object, key);
+  require_scalar_attribute(path_, "attribute " + object + ":" + key, attr.id);
   double v = 0;
   if (H5Aread(attr.id, H5T_NATIVE_DOUBLE, &v) < 0)
-    throw InputError(path_.string() + ": cannot read attribute " + key);
+    throw InputError(path_.string() + ": cannot read attribute " + object + ":" + key);
   return v;
 }
 
 std::int64_t H5File::attribute_int(const std::string& object, const std::string& key) const {
   auto attr = open_attribute(id_, path_, object, key);
+  require_scalar_attribute(path_, "attribute " + object + ":" + key, attr.id);
   std::int64_t v = 0;
   if (H5Aread(attr.id, H5T_NATIVE_INT64, &v) < 0)
-    throw InputError(path_.string() + ": cannot read attribute " + key);
+    throw InputError(path_.string() + ": cannot read attribute " + object + ":" + key);
   return v;
 }
 
 std::string H5File::attribute_text(const std::string& object, const std::string& key) const {
   auto attr = open_attribute(id_, path_, object, key);
   Handle type{H5Aget_type(attr.id), H5Tclose};
-  if (H5Tget_class(type.id) != H5T_STRING)
-    throw InputError(path_.string() + ": attribute " + key + " is not text");
-  std::string out(H5Tget_size(type.id), '\0');
-  if (H5Aread(attr.id, type.id, out.data()) < 0)
-    throw InputError(path_.string() + ": cannot read attribute " + key);
-  while (!out.empty() && out.back() == '\0') out.pop_back();
-  return out;
+  Handle space{H5Aget_space(attr.id), H5Sclose};
+  return read_fixed_string(path_, "attribute " + object + ":" + key, type.id, space.id,
+                           [&](hid_t mem, char* buf) { return H5Aread(attr.id, mem, buf); });
 }
 
 void require_format(const H5File& file, const std::string& format, std::int64_t version) {
-  std::string found;
-  try {
-    found = file.attribute_text("/", "format");
-  } catch (const InputError&) {
+  if (!file.has_attribute("/", "format"))
     throw InputError(file.path().string() + ": not a " + format + " file (no format attribute)");
-  }
+  // A format attribute of the wrong kind is named as such by attribute_text.
+  const std::string found = file.attribute_text("/", "format");
   if (found != format)
     throw InputError(file.path().string() + ": is a \"" + found + "\" file, expected \"" + format +
                      "\"");

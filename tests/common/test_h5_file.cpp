@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
 
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
+#include "run_command.hpp"
 #include "temp_dir.hpp"
 
 namespace bfsph {
@@ -89,6 +91,89 @@ TEST(H5File, Float32StorageIsReadBackAsDouble) {
   EXPECT_TRUE(f.has_attribute("/", "k"));
   EXPECT_FALSE(f.has_attribute("/", "j"));
   EXPECT_FALSE(f.has_attribute("/h", "k"));
+}
+
+// ---- text that bfsph did not write -------------------------------------------------------------
+
+// A case.h5 edited with h5py, whose strings are variable-length by default; `edit` is Python with
+// `h` the open file and `np` numpy.
+std::filesystem::path edited_case(const testing::TempDir& dir, const std::string& edit) {
+  const auto path = dir.path() / "case.h5";
+  write_case_file(path, small_case());
+  const auto r = testing::run_command(
+      "/usr/bin/python3 -c 'import sys, h5py, numpy as np\n"
+      "h = h5py.File(sys.argv[1], \"r+\")\n" +
+      edit + "\nh.close()' " + testing::quoted(path));
+  EXPECT_EQ(r.status, 0) << r.output;
+  return path;
+}
+
+void expect_input_error(const std::filesystem::path& path, const std::vector<std::string>& parts) {
+  try {
+    read_case_file(path);
+    ADD_FAILURE() << "expected an error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    for (const auto& part : parts)
+      EXPECT_NE(what.find(part), std::string::npos) << "expected \"" << part << "\" in " << what;
+  }
+}
+
+struct ForeignText {
+  const char* name;
+  const char* edit;     // Python, on h5py.File h
+  const char* message;  // besides the file's path
+};
+
+// The reproductions of the robustness report: each overflowed the heap or the stack, or read a
+// pointer's bytes as text. Every one is now one InputError naming the file and the object.
+const ForeignText foreign_texts[] = {
+    {"case_as_string_array",
+     "t = h[\"case\"][()]; del h[\"case\"]; h[\"case\"] = np.array([t] * 2000)",
+     "dataset /case is an array of 2000 strings"},
+    {"case_as_variable_length_string",
+     "t = h[\"case\"][()].decode(); del h[\"case\"]; h[\"case\"] = t",
+     "dataset /case is a variable-length string"},
+    {"case_as_one_element_array",
+     "t = h[\"case\"][()]; del h[\"case\"]; h[\"case\"] = np.array([t])",
+     "dataset /case is an array of 1 string"},
+    {"case_as_number", "del h[\"case\"]; h[\"case\"] = 3.5", "dataset /case is not text"},
+    {"format_as_string_array",
+     "h.attrs.create(\"format\", np.array([b\"bfsph-case\"] * 4000, dtype=\"S10\"))",
+     "attribute /:format is an array of 4000 strings"},
+    {"format_as_variable_length_string", "h.attrs[\"format\"] = \"bfsph-case\"",
+     "attribute /:format is a variable-length string"},
+    {"version_as_array", "h.attrs[\"version\"] = np.array([1] * 4000, dtype=np.int64)",
+     "attribute /:version is not a single value"},
+    {"dx_as_array", "h.attrs[\"dx\"] = np.array([0.1] * 4000)",
+     "attribute /:dx is not a single value"},
+};
+
+class ForeignTextCase : public ::testing::TestWithParam<ForeignText> {};
+
+TEST_P(ForeignTextCase, IsOneErrorNamingTheFileAndTheObject) {
+  testing::TempDir dir;
+  const auto path = edited_case(dir, GetParam().edit);
+  expect_input_error(path, {path.string() + ": ", GetParam().message});
+}
+
+INSTANTIATE_TEST_SUITE_P(H5File, ForeignTextCase, ::testing::ValuesIn(foreign_texts),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(H5File, FixedLengthTextOfEveryPaddingReadsBack) {
+  // What bfsph writes, and the same text as h5py writes a fixed-length (numpy "S") string: null
+  // padded, not terminated. Both read back whole, with the trailing nulls of a padded one dropped.
+  testing::TempDir dir;
+  const auto path =
+      edited_case(dir,
+                  "h.attrs.create(\"note\", np.array(b\"abc\", dtype=\"S8\"))\n"
+                  "h.create_dataset(\"text\", data=np.array(b\"0123456789\", dtype=\"S10\"))");
+  const auto f = H5File::open_read(path);
+  EXPECT_EQ(f.attribute_text("/", "note"), "abc");
+  EXPECT_EQ(f.read_text("/text"), "0123456789");
+  EXPECT_EQ(f.read_text("/case"), small_case().resolved_toml);
+  EXPECT_EQ(f.attribute_text("/", "format"), case_file_format);
 }
 
 }  // namespace

@@ -97,7 +97,15 @@ void make_stopped_run(const fs::path& out) {
 
 // ---- 1. damaged and wrong-version files --------------------------------------------------------
 
-enum class Damage { truncated, garbage, garbage_after_signature, foreign, future_version };
+enum class Damage {
+  truncated,
+  garbage,
+  garbage_after_signature,
+  foreign,
+  future_version,
+  variable_length_text,  // /case rewritten by h5py, whose strings are variable-length by default
+  format_array,          // the format attribute an array of 4000 strings
+};
 
 const char* damage_name(Damage d) {
   switch (d) {
@@ -111,13 +119,17 @@ const char* damage_name(Damage d) {
       return "another bfsph file";
     case Damage::future_version:
       return "version 99";
+    case Damage::variable_length_text:
+      return "/case a variable-length string";
+    case Damage::format_array:
+      return "format an array of strings";
   }
   return "?";
 }
 
 // `foreign` puts case.h5 in the file's place (case.h5 itself gets run.h5): a valid HDF5 file of
 // the wrong kind. `future_version` rewrites the root attribute with h5py, as a newer bfsph would
-// have written it.
+// have written it; the text damages are what editing a file with h5py gives.
 void damage(const fs::path& out, const fs::path& file, Damage d) {
   switch (d) {
     case Damage::truncated:
@@ -136,11 +148,17 @@ void damage(const fs::path& out, const fs::path& file, Damage d) {
       fs::copy_file(file.filename() == "case.h5" ? run_file_path(out) : out / "case.h5", file,
                     fs::copy_options::overwrite_existing);
       break;
-    case Damage::future_version: {
+    case Damage::future_version:
+    case Damage::variable_length_text:
+    case Damage::format_array: {
+      const char* edit = d == Damage::future_version ? "h.attrs[\"version\"] = np.int64(99)"
+                         : d == Damage::variable_length_text
+                             ? "t = h[\"case\"][()].decode(); del h[\"case\"]; h[\"case\"] = t"
+                             : "h.attrs.create(\"format\", np.array([h.attrs[\"format\"]] * 4000))";
       const auto r = run_command(
-          "/usr/bin/python3 -c 'import sys, h5py, numpy; "
-          "h5py.File(sys.argv[1], \"r+\").attrs[\"version\"] = numpy.int64(99)' " +
-          quoted(file));
+          "/usr/bin/python3 -c 'import sys, h5py, numpy as np; "
+          "h = h5py.File(sys.argv[1], \"r+\"); " +
+          std::string(edit) + "' " + quoted(file));
       ASSERT_EQ(r.status, 0) << r.output;
       break;
     }
@@ -182,6 +200,14 @@ const DamagedInput damaged_inputs[] = {
     {"snapshots/snap_000001.h5", Damage::garbage, "postprocess", "not an HDF5 file"},
     {"snapshots/snap_000001.h5", Damage::foreign, "postprocess", "expected \"bfsph-snapshot\""},
     {"snapshots/snap_000001.h5", Damage::future_version, "postprocess", "version 99"},
+    // Text of another kind than bfsph writes overflowed the heap (abort) or the stack (SIGSEGV).
+    {"case.h5", Damage::variable_length_text, "solve", "dataset /case is a variable-length string"},
+    {"case.h5", Damage::format_array, "solve", "attribute /:format is an array of 4000 strings"},
+    {"case.h5", Damage::variable_length_text, "postprocess", "dataset /case is a variable-length"},
+    {"checkpoint.h5", Damage::format_array, "restart", "attribute /:format is an array of 4000"},
+    {"run.h5", Damage::variable_length_text, "restart", "dataset /case is a variable-length"},
+    {"run.h5", Damage::format_array, "postprocess", "attribute /:format is an array of 4000"},
+    {"snapshots/snap_000001.h5", Damage::format_array, "postprocess", "attribute /:format is an"},
 };
 
 // One table, one test: the stopped run is made once and copied per entry (ctest runs each test

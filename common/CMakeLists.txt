@@ -4,6 +4,7 @@ add_library(bfsph_common STATIC
   src/bottom_spline.cpp
   src/h5_file.cpp
   src/atomic_file.cpp
+  src/folder_lock.cpp
   src/case_file.cpp
   src/particles_h5.cpp)
 target_include_directories(bfsph_common PUBLIC include ${TOML11_INCLUDE_DIR})

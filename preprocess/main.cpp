@@ -8,6 +8,7 @@
 #include "bed_profile.hpp"
 #include "bfsph/case_config.hpp"
 #include "bfsph/error.hpp"
+#include "bfsph/folder_lock.hpp"
 #include "preprocess.hpp"
 
 namespace {
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // Refused at once rather than after the seeding; write_outputs takes the lock itself.
+    bfsph::FolderLock::require_free(out_dir);
     const auto result = bfsph::preprocess(case_file, overrides);
     for (const auto& w : result.bed.warnings) std::cerr << "warning: " << w << "\n";
     bfsph::write_outputs(result, out_dir);

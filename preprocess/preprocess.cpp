@@ -8,6 +8,7 @@
 #include "bed_smoothing.hpp"
 #include "bfsph/atomic_file.hpp"
 #include "bfsph/error.hpp"
+#include "bfsph/folder_lock.hpp"
 #include "bfsph/vtk_particles.hpp"
 #include "seeding.hpp"
 #include "water_regions.hpp"
@@ -155,6 +156,9 @@ void write_outputs(const PreprocessResult& r, const std::filesystem::path& out_d
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw RunError(out_dir.string() + ": cannot create the output folder: " + ec.message());
+  // A solver (or another preprocessor) at work in OUT keeps it: replacing its case under it
+  // would mix two cases in one run.
+  const auto lock = FolderLock::acquire(out_dir, "preprocessed");
   StagedOutputs out;
   out.add(out_dir / "case.h5",
           [&](const std::filesystem::path& tmp) { write_case_file_direct(tmp, r.data); });

@@ -7,6 +7,7 @@
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
+#include "bfsph/folder_lock.hpp"
 #include "io/signals.hpp"
 #include "solver.hpp"
 
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
           out_dir +
           (std::filesystem::exists(options.out_dir) ? ": not a folder" : ": no such folder") +
           " (bfsph-preprocess CASE -o OUT writes it)");
+    // Before anything in OUT is read or written: a second solver would remove the first one's
+    // temporaries and interleave its outputs with them.
+    const auto lock = bfsph::FolderLock::acquire(options.out_dir, "solved");
     auto data = bfsph::read_case_file(options.out_dir / "case.h5");
     const auto config = bfsph::parse_case_text(data.resolved_toml, out_dir + "/case.h5:/case",
                                                options.out_dir, false);

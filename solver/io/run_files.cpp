@@ -57,7 +57,8 @@ bool is_snapshot_name(std::string_view name) {
 }  // namespace
 
 std::size_t remove_stale_temporaries(const fs::path& out_dir) {
-  // Only one solver writes a run folder: any temporary of its files is a killed run's.
+  // Only one solver writes a run folder (it holds the folder lock, bfsph/folder_lock.hpp): any
+  // temporary of its files is a killed run's.
   return remove_temporaries(
              out_dir, [](std::string_view t) { return t == "run.h5" || t == "checkpoint.h5"; },
              true) +

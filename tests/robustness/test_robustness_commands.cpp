@@ -3,9 +3,12 @@
 // command lines. The contract everywhere: one clear message naming the file or option, a non-zero
 // exit, and whatever OUT held before left exactly as it was.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bfsph/case_file.hpp"
@@ -362,6 +366,86 @@ TEST(PartialRun, PostprocessingARunWithoutFinalStatusUsesItsSnapshots) {
   EXPECT_NE(summary.find("\"steps\": null"), std::string::npos) << summary;
   EXPECT_TRUE(fs::is_regular_file(out / "vtk" / "particles_000001.vtu"));
   EXPECT_FALSE(fs::exists(out / "vtk" / "particles_000002.vtu")) << "the temporary was read";
+}
+
+// ---- 3b. one process at a time in a run folder ------------------------------------------------
+
+// A solver started in the background on `out` (stderr to `log`); its pid.
+pid_t start_solver(const fs::path& out, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    FILE* f = std::freopen(log.c_str(), "w", stderr);
+    (void)f;
+    execl(solve_bin.c_str(), solve_bin.c_str(), out.c_str(), "--quiet", "--threads", "1",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+bool wait_for(const fs::path& file) {
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(file))
+    if (std::chrono::steady_clock::now() - start > std::chrono::seconds(60))
+      return false;
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return true;
+}
+
+std::size_t count_of(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST(LiveFolder, ASecondSolveOrAPreprocessIsRefusedAndTouchesNothing) {
+  // A second solver on a folder being solved removed the live run's temporaries (the first run
+  // then died on its checkpoint) or wrote its outputs between the first one's. It must be refused
+  // in one line naming the folder and the holder before it reads or removes anything.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto case_file = fs::path(BFSPH_GEOMETRIES) / "dam_break_flat" / "case.toml";
+  const auto pre = run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) +
+                               " --set particles.dx=0.0073 --set time.end=5"
+                               " --set time.checkpoint_interval=0 -o " +
+                               quoted(out));
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  const auto case_bytes = testing::read_file_bytes(out / "case.h5");
+  const pid_t first = start_solver(out, dir.path() / "first.log");
+  ASSERT_GT(first, 0);
+  ASSERT_TRUE(wait_for(snapshot_path(out, 1)))
+      << testing::read_file_bytes(dir.path() / "first.log");
+  // What a second solver would sweep as a killed run's temporary: it must stay.
+  const auto bait = out / ".checkpoint.h5.tmp999999999";
+  dir.write("out/.checkpoint.h5.tmp999999999", "a temporary of a live writer");
+  const std::string holder = out.string() + " is being solved by pid " + std::to_string(first);
+
+  const auto second = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1");
+  EXPECT_EQ(second.status, 1) << second.output;
+  expect_one_line_naming(second, {holder});
+  const auto restart =
+      run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  EXPECT_EQ(restart.status, 1) << restart.output;
+  expect_one_line_naming(restart, {holder});
+  const auto again = run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) +
+                                 " --set particles.dx=0.01 -o " + quoted(out));
+  EXPECT_EQ(again.status, 1) << again.output;
+  expect_one_line_naming(again, {holder});
+  EXPECT_TRUE(fs::exists(bait));
+  EXPECT_EQ(testing::read_file_bytes(out / "case.h5"), case_bytes);
+  // Only the first run ever started in the folder.
+  EXPECT_EQ(count_of(testing::read_file_bytes(out / "solve.log"), "start at t = "), 1u);
+
+  // SIGKILL leaves no lock behind: the kernel releases it with the process.
+  ASSERT_EQ(::kill(first, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(first, &status, 0), first);
+  const auto after = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart" +
+                                 " --max-steps 1");
+  EXPECT_EQ(after.status, 0) << after.output;
+  EXPECT_FALSE(fs::exists(bait)) << "a run after the kill sweeps its temporaries";
+  EXPECT_FALSE(fs::exists(out / ".lock")) << "a run that ended removes its lock file";
 }
 
 // ---- 4. bad command lines ----------------------------------------------------------------------

@@ -111,9 +111,16 @@ Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
   // Every file is written atomically, so a damaged one is not a run in progress but a fault:
   // named here, before any output is written. Opening checks the header and the file's length
   // (HDF5 refuses a file shorter than its superblock says); the data are read later.
-  if (fs::exists(solver::run_file_path(out))) solver::check_run_file(out);
+  // Each must also come from a run of this case.h5: snapshots left by a run of another case (or
+  // of this one preprocessed again with another dx or g) would be read as this case's.
+  const auto identity = run_identity(in.case_data);
+  if (fs::exists(solver::run_file_path(out)))
+    solver::require_same_run(solver::run_file_path(out), solver::check_run_file(out), case_path,
+                             identity);
   for (const auto& path : in.snapshots)
-    require_format(H5File::open_read(path), solver::snapshot_format, solver::snapshot_version);
+    solver::require_same_run(
+        path, solver::read_run_identity(path, solver::snapshot_format, solver::snapshot_version),
+        case_path, identity);
   return in;
 }
 

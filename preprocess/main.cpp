@@ -73,8 +73,9 @@ int main(int argc, char** argv) {
     bfsph::FolderLock::require_free(out_dir);
     const auto result = bfsph::preprocess(case_file, overrides);
     for (const auto& w : result.bed.warnings) std::cerr << "warning: " << w << "\n";
-    bfsph::write_outputs(result, out_dir);
+    const auto note = bfsph::write_outputs(result, out_dir);
     bfsph::print_report(result, std::cout);
+    if (!note.empty()) std::cout << note << "\n";
     std::cout << "  wrote " << out_dir
               << "/{case.h5, case.resolved.toml, bottom.csv, initial.vtu}\n";
     return 0;

@@ -2,11 +2,15 @@
 
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <iomanip>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "bed_smoothing.hpp"
 #include "bfsph/atomic_file.hpp"
+#include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/folder_lock.hpp"
 #include "bfsph/vtk_particles.hpp"
@@ -152,13 +156,97 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
   return r;
 }
 
-void write_outputs(const PreprocessResult& r, const std::filesystem::path& out_dir) {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool has_extension(const fs::path& p, std::initializer_list<const char*> extensions) {
+  for (const auto* e : extensions)
+    if (p.extension() == e) return true;
+  return false;
+}
+
+bool numbered(const std::string& name, const std::string& prefix, const std::string& suffix) {
+  return name.size() > prefix.size() + suffix.size() && name.starts_with(prefix) &&
+         name.ends_with(suffix) &&
+         all_digits(std::string_view(name).substr(prefix.size(),
+                                                  name.size() - prefix.size() - suffix.size()));
+}
+
+// The results in `out` of a run of the case it held (the solver's and the postprocess's
+// outputs, by their names only: nothing else in the folder), as removal candidates.
+std::vector<fs::path> run_results(const fs::path& out) {
+  std::vector<fs::path> found;
+  std::error_code ec;
+  for (const char* name : {"run.h5", "checkpoint.h5", "solve.log", "particles.pvd", "gauges.csv",
+                           "front.csv", "cavity_energy.csv", "summary.json"})
+    if (fs::is_regular_file(out / name, ec)) found.push_back(out / name);
+  const auto in_folder = [&](const char* folder, const auto& is_result) {
+    if (!fs::is_directory(out / folder, ec)) return;
+    for (const auto& e : fs::directory_iterator(out / folder, ec)) {
+      auto name = e.path().filename().string();
+      if (const auto t = parse_temporary(name)) name = std::string(t->target);
+      if (e.is_regular_file(ec) && is_result(e.path().parent_path() / name))
+        found.push_back(e.path());
+    }
+  };
+  in_folder("snapshots",
+            [](const fs::path& p) { return numbered(p.filename().string(), "snap_", ".h5"); });
+  in_folder("vtk", [](const fs::path& p) {
+    return numbered(p.filename().string(), "particles_", ".vtu") || p.filename() == "bottom.vtp";
+  });
+  in_folder("plots", [](const fs::path& p) { return has_extension(p, {".dat", ".gp", ".png"}); });
+  for (const char* target : {"run.h5", "checkpoint.h5"})
+    for (const auto& e : fs::directory_iterator(out, ec))
+      if (const auto t = parse_temporary(e.path().filename().string()); t && t->target == target)
+        found.push_back(e.path());
+  return found;
+}
+
+// Re-seeding a folder that holds a run: the run's results stay if they are results of the new
+// case too (the same run identity: only [time] or the postprocess's tables changed, and
+// --restart continues the run under the new [time]); else they are removed, so that no result of
+// the old case is taken for one of the new case. Returns the line for the report ("" if OUT held
+// no run).
+std::string settle_previous_run(const fs::path& out, const CaseData& new_case) {
+  const auto results = run_results(out);
+  if (results.empty()) return "";
+  bool same = false;
+  if (fs::is_regular_file(out / "case.h5")) {
+    try {
+      same = run_identity(read_case_file(out / "case.h5")) == run_identity(new_case);
+    } catch (const InputError&) {
+      same = false;  // a damaged case.h5: its run cannot be matched with anything
+    }
+  }
+  if (same)
+    return "  kept the results of the run in " + out.string() +
+           ": same physics and particles (bfsph-solve --restart continues it)";
+  for (const auto& p : results) {
+    std::error_code ec;
+    if (!fs::remove(p, ec) && ec)
+      throw WriteError(p.string() +
+                       ": cannot remove this result of the previous case's run: " + ec.message());
+  }
+  for (const char* folder : {"snapshots", "vtk", "plots"}) {
+    std::error_code ec;
+    if (fs::is_directory(out / folder, ec) && fs::is_empty(out / folder, ec))
+      fs::remove(out / folder, ec);
+  }
+  return "  removed " + std::to_string(results.size()) + " result file(s) of the run of the " +
+         "previous case in " + out.string() + " (other physics or particles)";
+}
+
+}  // namespace
+
+std::string write_outputs(const PreprocessResult& r, const std::filesystem::path& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw RunError(out_dir.string() + ": cannot create the output folder: " + ec.message());
   // A solver (or another preprocessor) at work in OUT keeps it: replacing its case under it
   // would mix two cases in one run.
   const auto lock = FolderLock::acquire(out_dir, "preprocessed");
+  const auto note = settle_previous_run(out_dir, r.data);
   StagedOutputs out;
   out.add(out_dir / "case.h5",
           [&](const std::filesystem::path& tmp) { write_case_file_direct(tmp, r.data); });
@@ -185,6 +273,7 @@ void write_outputs(const PreprocessResult& r, const std::filesystem::path& out_d
     write_particles_vtu(tmp, {x, y, pa.xi, pa.zeta, pa.u, pa.v, pa.p, pa.kind, {}, pa.id});
   });
   out.commit();
+  return note;
 }
 
 void print_report(const PreprocessResult& r, std::ostream& os) {

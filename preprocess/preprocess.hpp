@@ -35,8 +35,11 @@ struct PreprocessResult {
 // The whole stage except writing; throws InputError for any bad input.
 PreprocessResult preprocess(const std::filesystem::path& case_file,
                             const std::vector<std::string>& overrides = {});
-// Writes the four outputs into `out_dir` (created if needed), all or none.
-void write_outputs(const PreprocessResult& result, const std::filesystem::path& out_dir);
+// Writes the four outputs into `out_dir` (created if needed), all or none, holding the folder's
+// lock. A run already in `out_dir` is kept if it is a run of the new case too (the same
+// run_identity: only [time] or the postprocess's tables changed), else its results are removed
+// first. Returns a report line saying which ("" if the folder held no run).
+std::string write_outputs(const PreprocessResult& result, const std::filesystem::path& out_dir);
 void print_report(const PreprocessResult& result, std::ostream& os);
 
 BedReport check_bed(const BedProfile& profile, const CubicSpline& bed, const CaseConfig& config);

@@ -8,6 +8,7 @@
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/folder_lock.hpp"
+#include "io/run_files.hpp"
 #include "io/signals.hpp"
 #include "solver.hpp"
 
@@ -56,6 +57,21 @@ int main(int argc, char** argv) {
     // temporaries and interleave its outputs with them.
     const auto lock = bfsph::FolderLock::acquire(options.out_dir, "solved");
     auto data = bfsph::read_case_file(options.out_dir / "case.h5");
+    if (options.restart) {
+      // Checked before anything is written (solve.log included): a checkpoint or run.h5 of
+      // another case (case.h5 preprocessed again with another g, rho, dx...) would continue
+      // under the new physics. Only [time] may change between the parts of a run.
+      namespace io = bfsph::solver;
+      const auto identity = bfsph::run_identity(data);
+      const auto case_file = options.out_dir / "case.h5";
+      const auto checkpoint = io::checkpoint_path(options.out_dir);
+      io::require_same_run(
+          checkpoint,
+          io::read_run_identity(checkpoint, io::checkpoint_format, io::checkpoint_version),
+          case_file, identity);
+      const auto run_file = io::run_file_path(options.out_dir);
+      io::require_same_run(run_file, io::check_run_file(options.out_dir), case_file, identity);
+    }
     const auto config = bfsph::parse_case_text(data.resolved_toml, out_dir + "/case.h5:/case",
                                                options.out_dir, false);
     bfsph::solver::Solver solver(config, std::move(data), options);

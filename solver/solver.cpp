@@ -98,15 +98,21 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
   momentum_surface_pressure_ = c.free_surface.pressure == "momentum";
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
 
+  const auto identity = run_identity(case_data_);
   if (options_.restart) {
     state_ = read_checkpoint(checkpoint_path(options_.out_dir));
     step_log_ = read_checkpoint_log(checkpoint_path(options_.out_dir));
     check_run_file(options_.out_dir);
+    // main() matched both files' run identities with case.h5's first; checked here too for a
+    // Solver built without it.
+    require_same_run(checkpoint_path(options_.out_dir), state_.run_identity,
+                     options_.out_dir / "case.h5", identity);
     if (state_.particles.size() != case_data_.particles.size())
       throw InputError(checkpoint_path(options_.out_dir).string() +
                        ": holds a different particle set than case.h5");
   } else {
     state_.particles = case_data_.particles;
+    state_.run_identity = identity;
     state_.free_surface.assign(state_.particles.size(), 0);
     state_.dt = c.time.dt_initial;
     state_.accel_x.assign(state_.particles.size(), 0.0);
@@ -201,6 +207,9 @@ RunOutcome Solver::time_loop() {
     log_.line("removed " + std::to_string(stale) +
               " temporary file(s) left by a run killed while writing");
   if (!options_.restart) {
+    if (const auto old = clear_previous_run(options_.out_dir))
+      log_.line("removed " + std::to_string(old) +
+                " file(s) of an earlier run (snapshots, checkpoint)");
     write_run_file(options_.out_dir, case_data_, case_data_.resolved_toml, omp_get_max_threads());
     write_snapshot_if_due();
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "bfsph/particles.hpp"
@@ -23,6 +24,9 @@ struct SolverState {
   // Velocity change of the last step over its Δt, physical plane (free_surface.pressure =
   // "momentum" reads it); zero at the start and in checkpoints written before it was kept.
   std::vector<double> accel_x, accel_y;
+  // run_identity() of the case the run solves (bfsph/case_file.hpp), carried into the checkpoint
+  // and every snapshot.
+  std::string run_identity;
 };
 
 }  // namespace bfsph::solver

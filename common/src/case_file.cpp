@@ -1,5 +1,10 @@
 #include "bfsph/case_file.hpp"
 
+#include <cstdint>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
 #include "bfsph/atomic_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
@@ -65,6 +70,76 @@ CaseData read_case_file(const std::filesystem::path& path) {
   s.d2h = file.read_doubles("/bottom/d2h");
   d.particles = read_particles(file, "/particles");
   return d;
+}
+
+namespace {
+
+// 64-bit FNV-1a: not a defence against forgery, an identity for files of the same folder.
+class Fnv {
+ public:
+  void bytes(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) {
+      hash_ ^= b[k];
+      hash_ *= 0x100000001b3ULL;
+    }
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    const std::uint64_t n = v.size();  // the length first, so that arrays cannot run together
+    bytes(&n, sizeof n);
+    bytes(v.data(), v.size() * sizeof(T));
+  }
+  void text(const std::string& t) {
+    const std::uint64_t n = t.size();
+    bytes(&n, sizeof n);
+    bytes(t.data(), t.size());
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash_));
+    return buf;
+  }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+};
+
+// The resolved case text as far as the solver's results depend on it: without comments (the
+// source's path), [time], and the tables only the postprocess reads.
+std::string physics_text(const std::string& resolved) {
+  static const std::set<std::string> ignored = {"[time]", "[case]", "[[gauge]]", "[[reference]]",
+                                                "[[plot]]"};
+  std::istringstream in(resolved);
+  std::string out;
+  bool skipping = false;
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (line[first] == '[') {
+      auto header = line.substr(first);
+      header = header.substr(0, header.find_last_of(']') + 1);
+      skipping = ignored.count(header) > 0;
+    }
+    if (!skipping) out += line + '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string run_identity(const CaseData& data) {
+  Fnv h;
+  h.text(physics_text(data.resolved_toml));
+  h.bytes(&data.dx, sizeof data.dx);
+  h.array(data.bottom.knots());
+  h.array(data.bottom.values());
+  h.array(data.bottom.moments());
+  const auto& pa = data.particles;
+  h.array(pa.id);
+  h.array(pa.kind);
+  for (const auto* v : {&pa.xi, &pa.zeta, &pa.u, &pa.v, &pa.p, &pa.volume}) h.array(*v);
+  return h.hex();
 }
 
 }  // namespace bfsph

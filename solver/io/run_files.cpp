@@ -72,6 +72,7 @@ namespace {
 // Everything write_run_file puts in run.h5. finish_run_file reads it back from the file rather
 // than asking the caller to keep the case around until the end of the run.
 struct RunStart {
+  std::string run_identity;
   double dx = 0;
   std::int64_t threads = 0;
   std::string started;
@@ -89,6 +90,7 @@ void write_start(H5File& file, const RunStart& s) {
   file.set_attribute("/", "dx", s.dx);
   file.set_attribute("/", "threads", s.threads);
   file.set_attribute("/", "started", s.started);
+  file.set_attribute("/", "run_identity", s.run_identity);
   file.write_text("/case", s.resolved_toml);
   file.write("/bottom/x", s.bottom_x);
   file.write("/bottom/h", s.bottom_h);
@@ -111,6 +113,8 @@ RunStart read_start(const H5File& file) {
   s.dx = file.attribute_double("/", "dx");
   s.threads = file.attribute_int("/", "threads");
   s.started = file.attribute_text("/", "started");
+  if (file.has_attribute("/", "run_identity"))
+    s.run_identity = file.attribute_text("/", "run_identity");
   s.resolved_toml = file.read_text("/case");
   s.bottom_x = file.read_doubles("/bottom/x");
   s.bottom_h = file.read_doubles("/bottom/h");
@@ -159,6 +163,7 @@ StepLog StepLog::first(std::size_t n) const {
 void write_run_file(const fs::path& out_dir, const CaseData& case_data,
                     const std::string& resolved_toml, int threads) {
   RunStart s;
+  s.run_identity = run_identity(case_data);
   s.dx = case_data.dx;
   s.threads = threads;
   s.started = utc_timestamp();
@@ -188,8 +193,36 @@ void write_run_file(const fs::path& out_dir, const CaseData& case_data,
   });
 }
 
-void check_run_file(const fs::path& out_dir) {
-  read_start(H5File::open_read(run_file_path(out_dir)));
+std::string check_run_file(const fs::path& out_dir) {
+  return read_start(H5File::open_read(run_file_path(out_dir))).run_identity;
+}
+
+std::string read_run_identity(const fs::path& file, const char* format, std::int64_t version) {
+  const auto f = H5File::open_read(file);
+  require_format(f, format, version);
+  return f.has_attribute("/", "run_identity") ? f.attribute_text("/", "run_identity") : "";
+}
+
+void require_same_run(const fs::path& file, const std::string& found, const fs::path& case_file,
+                      const std::string& expected) {
+  if (found == expected) return;
+  if (found.empty())
+    throw InputError(file.string() +
+                     ": has no run identity (written before bfsph kept one), so "
+                     "it cannot be matched with " +
+                     case_file.string() + "; solve the case again without --restart");
+  throw InputError(file.string() + ": belongs to a run of another case than " + case_file.string() +
+                   " (run identity " + found + ", the case's " + expected +
+                   "; the physics or particles differ): solve the case again without --restart");
+}
+
+std::size_t clear_previous_run(const fs::path& out_dir) {
+  std::size_t removed = remove_temporaries(snapshot_dir(out_dir), is_snapshot_name, true);
+  std::error_code ec;
+  for (const auto& p : list_snapshots(out_dir))
+    if (fs::remove(p, ec)) ++removed;
+  if (fs::remove(checkpoint_path(out_dir), ec)) ++removed;
+  return removed;
 }
 
 void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
@@ -309,6 +342,7 @@ void write_snapshot(const fs::path& out_dir, const SolverState& state, const Cub
     file.set_attribute("/", "time", state.time);
     file.set_attribute("/", "step", state.step);
     file.set_attribute("/", "index", state.output_index);
+    file.set_attribute("/", "run_identity", state.run_identity);
     file.write("/id", s.id);
     constexpr auto f32 = Storage::float32;
     file.write("/xi", s.xi, f32);
@@ -327,6 +361,8 @@ Snapshot read_snapshot(const fs::path& path) {
   const auto file = H5File::open_read(path);
   require_format(file, snapshot_format, snapshot_version);
   Snapshot s;
+  if (file.has_attribute("/", "run_identity"))
+    s.run_identity = file.attribute_text("/", "run_identity");
   s.time = file.attribute_double("/", "time");
   s.step = file.attribute_int("/", "step");
   s.id = file.read_int64("/id");
@@ -379,6 +415,7 @@ void write_checkpoint(const fs::path& out_dir, const SolverState& state, const S
     file.set_attribute("/", "max_speed", state.max_speed);
     file.set_attribute("/", "output_index", state.output_index);
     file.set_attribute("/", "written", utc_timestamp());
+    file.set_attribute("/", "run_identity", state.run_identity);
     write_particles(file, "/particles", pa);
     file.write("/free_surface", state.free_surface);
     file.write("/accel_x", state.accel_x);
@@ -396,6 +433,8 @@ SolverState read_checkpoint(const fs::path& path) {
   const auto file = H5File::open_read(path);
   require_format(file, checkpoint_format, checkpoint_version);
   SolverState s;
+  if (file.has_attribute("/", "run_identity"))
+    s.run_identity = file.attribute_text("/", "run_identity");
   s.time = file.attribute_double("/", "time");
   s.step = file.attribute_int("/", "step");
   s.dt = file.attribute_double("/", "dt");

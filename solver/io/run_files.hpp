@@ -38,7 +38,8 @@ std::size_t remove_stale_temporaries(const std::filesystem::path& out_dir);
 
 // ---- run.h5 -------------------------------------------------------------------------------------
 
-// Root attributes format, version, dx, threads, started (UTC ISO 8601); /case (resolved TOML);
+// Root attributes format, version, dx, threads, started (UTC ISO 8601), run_identity (of
+// case_data); /case (resolved TOML);
 // /bottom/{x,h,dh,d2h} and /bottom/spline/{knots,values,moments}; /walls/{id,xi,zeta,x,y,kind} for
 // every non-fluid particle, with x = ξ and y = ζ + h(ξ).
 void write_run_file(const std::filesystem::path& out_dir, const CaseData& case_data,
@@ -46,8 +47,25 @@ void write_run_file(const std::filesystem::path& out_dir, const CaseData& case_d
 
 // Reads OUT/run.h5 as finish_run_file will: throws InputError naming the file if it is missing,
 // truncated, foreign or of another version. A restart checks it first, so that a damaged run.h5
-// stops the restart at once instead of after the whole remaining run.
-void check_run_file(const std::filesystem::path& out_dir);
+// stops the restart at once instead of after the whole remaining run. Returns its run identity
+// ("" for a file written before identities were kept).
+std::string check_run_file(const std::filesystem::path& out_dir);
+
+// The root attribute run_identity of a run.h5, snapshot or checkpoint ("" if it has none), after
+// checking the file's format and version; throws InputError naming the file otherwise.
+std::string read_run_identity(const std::filesystem::path& file, const char* format,
+                              std::int64_t version);
+
+// Throws InputError naming `file` and `case_file` unless `found` (the run identity in `file`)
+// is `expected` (case_file's run_identity()): results of another case, or of the same case
+// preprocessed again with other physics or particles.
+void require_same_run(const std::filesystem::path& file, const std::string& found,
+                      const std::filesystem::path& case_file, const std::string& expected);
+
+// What a fresh (not --restart) solve removes before it starts: every snapshot (and snapshot
+// temporary) in OUT/snapshots and OUT/checkpoint.h5, so that no result of an earlier run is
+// taken for one of this run. Returns how many files were removed.
+std::size_t clear_previous_run(const std::filesystem::path& out_dir);
 
 // Per-step history, one entry per completed step, all five arrays the same length.
 struct StepLog {
@@ -90,13 +108,14 @@ void finish_run_file(const std::filesystem::path& out_dir, const RunSummary& sum
 // ---- snapshots ----------------------------------------------------------------------------------
 
 // Writes OUT/snapshots/snap_<state.output_index>.h5, creating the folder if needed: root
-// attributes format, version, time, step, index; for fluid particles only, id (int64), xi, zeta,
-// x, y, u, v, p (float32, deflated) and free_surface (int32). state.free_surface is indexed like
-// state.particles; an empty one is written as all zeros.
+// attributes format, version, time, step, index, run_identity; for fluid particles only, id
+// (int64), xi, zeta, x, y, u, v, p (float32, deflated) and free_surface (int32). state.free_surface
+// is indexed like state.particles; an empty one is written as all zeros.
 void write_snapshot(const std::filesystem::path& out_dir, const SolverState& state,
                     const CubicSpline& bottom);
 
 struct Snapshot {
+  std::string run_identity;  // "" in a file written before identities were kept
   double time = 0;
   std::int64_t step = 0;
   std::vector<std::int64_t> id;

@@ -75,6 +75,42 @@ TEST(CaseFile, ForeignAndWrongVersionFilesAreRejected) {
   EXPECT_THROW(read_case_file(dir.path() / "text.h5"), InputError);
 }
 
+TEST(CaseFile, RunIdentityIgnoresTimeAndCommentsAndNothingElse) {
+  const auto base = [] {
+    auto d = small_case();
+    d.resolved_toml =
+        "# Source: /a/case.toml\n[case]\nname = \"x\"\n\n[physics]\ng = 9.81\nrho = 1000\n\n"
+        "[time]\nend = 1\noutput_interval = 0.1\n\n[ppe]\ntolerance = 1e-8\n\n[[gauge]]\n"
+        "name = \"G1\"\nx = 0.5\n";
+    return d;
+  };
+  const auto id = run_identity(base());
+  EXPECT_EQ(id.size(), 16u);
+  const auto with_text = [&](const std::string& from, const std::string& to) {
+    auto d = base();
+    d.resolved_toml.replace(d.resolved_toml.find(from), from.size(), to);
+    return run_identity(d);
+  };
+  // What may change between the parts of one run.
+  EXPECT_EQ(with_text("/a/case.toml", "/b/case.toml"), id);
+  EXPECT_EQ(with_text("end = 1", "end = 2"), id);
+  EXPECT_EQ(with_text("output_interval = 0.1", "output_interval = 0.05"), id);
+  EXPECT_EQ(with_text("name = \"G1\"", "name = \"G2\""), id);
+  // What may not.
+  EXPECT_NE(with_text("g = 9.81", "g = 30"), id);
+  EXPECT_NE(with_text("rho = 1000", "rho = 500"), id);
+  EXPECT_NE(with_text("tolerance = 1e-8", "tolerance = 1e-6"), id);
+  auto d = base();
+  d.particles.zeta[3] += 1e-12;
+  EXPECT_NE(run_identity(d), id);
+  d = base();
+  d.dx = 0.05;
+  EXPECT_NE(run_identity(d), id);
+  d = base();
+  d.bottom = CubicSpline({0, 1, 2, 3}, {0, 0.5, 0.2, 0.01});
+  EXPECT_NE(run_identity(d), id);
+}
+
 TEST(H5File, Float32StorageIsReadBackAsDouble) {
   testing::TempDir dir;
   std::vector<double> v{1.0, 2.5, -3.25};

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -446,6 +447,108 @@ TEST(LiveFolder, ASecondSolveOrAPreprocessIsRefusedAndTouchesNothing) {
   EXPECT_EQ(after.status, 0) << after.output;
   EXPECT_FALSE(fs::exists(bait)) << "a run after the kill sweeps its temporaries";
   EXPECT_FALSE(fs::exists(out / ".lock")) << "a run that ended removes its lock file";
+}
+
+// ---- 3c. results of two cases are never mixed --------------------------------------------------
+
+Run preprocess_dam_break(const fs::path& out, const std::string& sets) {
+  const auto case_file = fs::path(BFSPH_GEOMETRIES) / "dam_break_flat" / "case.toml";
+  return run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) +
+                     " --set particles.dx=0.0073 --set time.end=0.03"
+                     " --set time.output_interval=0.01 --set time.checkpoint_interval=0 " +
+                     sets + " -o " + quoted(out));
+}
+
+TEST(MixedResults, PreprocessingAnotherCaseRemovesTheOldRunAndNothingElse) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  ASSERT_EQ(run_command(post_bin + " " + quoted(out) + " --no-plots").status, 0);
+  dir.write("out/notes.txt", "the user's own file\n");
+  dir.write("out/snapshots/README", "and one among the snapshots\n");
+  const auto r = preprocess_dam_break(out, "--set physics.g=30.0");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("removed "), std::string::npos) << r.output;
+  std::set<std::string> left;
+  for (const auto& [name, bytes] : contents(out)) left.insert(name);
+  EXPECT_EQ(left, (std::set<std::string>{"bottom.csv", "case.h5", "case.resolved.toml",
+                                         "initial.vtu", "notes.txt", "snapshots/README"}));
+}
+
+TEST(MixedResults, PreprocessingWithAnotherEndKeepsTheRunForARestart) {
+  // Only [time] changed: the run is still a run of this case, and --restart continues it.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto r = preprocess_dam_break(out, "--set time.end=0.04");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("kept the results"), std::string::npos) << r.output;
+  EXPECT_EQ(list_snapshots(out).size(), 2u);
+  const auto again = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(root_text(run_file_path(out), "status"), "completed");
+}
+
+TEST(MixedResults, AFreshSolveRemovesTheSnapshotsAndCheckpointOfAnEarlierRun) {
+  // A fresh run writing fewer snapshots than the last one had them presented as its own.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(list_snapshots(out).size(), 4u);
+  const auto fresh =
+      run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --max-steps 1");
+  ASSERT_EQ(fresh.status, 0) << fresh.output;
+  EXPECT_EQ(list_snapshots(out).size(), 1u);
+  EXPECT_LE(read_checkpoint(checkpoint_path(out)).step, 1);  // not the earlier run's (step 8)
+  const auto post = run_command(post_bin + " " + quoted(out) + " --no-plots");
+  ASSERT_EQ(post.status, 0) << post.output;
+  EXPECT_NE(summary_text(out).find("\"snapshots\": 1,"), std::string::npos) << summary_text(out);
+}
+
+TEST(MixedResults, RestartUnderChangedGravityAndDensityIsRefusedNamingBothFiles) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto kept = dir.path() / "kept";
+  fs::create_directories(kept);
+  for (const char* f : {"checkpoint.h5", "run.h5"}) fs::copy(out / f, kept / f);
+  ASSERT_EQ(preprocess_dam_break(out, "--set physics.g=30.0 --set physics.rho=500.0").status, 0);
+  // The old run's files put back, as a user copying them in would.
+  for (const char* f : {"checkpoint.h5", "run.h5"})
+    fs::copy(kept / f, out / f, fs::copy_options::overwrite_existing);
+  const auto before = contents(out);
+  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  EXPECT_EQ(r.status, 1) << r.output;
+  expect_one_line_naming(r, {checkpoint_path(out).string() + ": belongs to a run of another case",
+                             (out / "case.h5").string()});
+  expect_same_contents(before, contents(out));
+}
+
+TEST(MixedResults, PostprocessRefusesSnapshotsOfAnotherCaseNamingBothFiles) {
+  // Snapshots of a run at dx = 0.0073 next to a case.h5 of dx = 0.0146: the gauges would read
+  // the depth of one particle set as the other's.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out", other = dir.path() / "other";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  ASSERT_EQ(preprocess_dam_break(other, "--set particles.dx=0.0146").status, 0);
+  fs::copy(snapshot_dir(out), snapshot_dir(other));
+  auto before = contents(other);
+  auto r = run_command(post_bin + " " + quoted(other) + " --no-plots");
+  EXPECT_EQ(r.status, 1) << r.output;
+  expect_one_line_naming(r, {snapshot_path(other, 0).string() + ": belongs to a run of another",
+                             (other / "case.h5").string()});
+  expect_same_contents(before, contents(other));
+  // And a run.h5 of the other run.
+  fs::remove_all(snapshot_dir(other));
+  fs::copy(run_file_path(out), run_file_path(other));
+  before = contents(other);
+  r = run_command(post_bin + " " + quoted(other) + " --no-plots");
+  EXPECT_EQ(r.status, 1) << r.output;
+  expect_one_line_naming(r, {run_file_path(other).string() + ": belongs to a run of another",
+                             (other / "case.h5").string()});
+  expect_same_contents(before, contents(other));
 }
 
 // ---- 4. bad command lines ----------------------------------------------------------------------

@@ -41,6 +41,15 @@ operators::Kernel kernel_of(const CaseConfig& c) {
   return operators::Kernel::from_spacing(c.particles.dx, kind, c.particles.h_over_dx);
 }
 
+// The next output time after `time`: the next multiple of the interval, the end at the latest,
+// and past the end (end + 1) once it is reached. Output times are multiples of the interval, so
+// restarts and reruns sample the same instants.
+double next_output_after(double time, const TimeConfig& t) {
+  const double next =
+      std::min(t.end, t.output_interval * std::floor(time / t.output_interval + 1 + 1e-9));
+  return next <= time ? t.end + 1 : next;
+}
+
 // values[k] belongs to the particle with id from_id[k]; the same values for the ids to_id.
 std::vector<double> in_state_order(std::span<const std::int64_t> from_id,
                                    std::span<const std::int64_t> to_id,
@@ -103,6 +112,13 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     state_ = read_checkpoint(checkpoint_path(options_.out_dir));
     step_log_ = read_checkpoint_log(checkpoint_path(options_.out_dir));
     check_run_file(options_.out_dir);
+    // Under the [time] of case.h5 as it is now, not only as the checkpoint's run had it: a run
+    // that completed holds end + 1 there, and continued to a later time.end it wrote no snapshot
+    // and stepped past the new end unclipped. The stored time stays when it comes first (an
+    // unchanged [time]: the run continues bit for bit).
+    const double next_output = next_output_after(state_.time, c.time);
+    if (!(state_.next_output_time > state_.time) || state_.next_output_time > next_output)
+      state_.next_output_time = next_output;
     // main() matched both files' run identities with case.h5's first; checked here too for a
     // Solver built without it.
     require_same_run(checkpoint_path(options_.out_dir), state_.run_identity,
@@ -630,11 +646,7 @@ void Solver::write_snapshot_if_due() {
   if (state_.step > 0)
     log_.line("t = " + std::to_string(state_.time) + " s: " + conservation_line());
   ++state_.output_index;
-  // Output times are multiples of the interval, so restarts and reruns sample the same instants.
-  const double interval = config_.time.output_interval;
-  state_.next_output_time =
-      std::min(config_.time.end, interval * std::floor(state_.time / interval + 1 + 1e-9));
-  if (state_.next_output_time <= state_.time) state_.next_output_time = config_.time.end + 1;
+  state_.next_output_time = next_output_after(state_.time, config_.time);
 }
 
 void Solver::remember_restart_point() {

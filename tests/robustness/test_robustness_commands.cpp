@@ -489,6 +489,27 @@ TEST(MixedResults, PreprocessingWithAnotherEndKeepsTheRunForARestart) {
   EXPECT_EQ(root_text(run_file_path(out), "status"), "completed");
 }
 
+TEST(MixedResults, ARestartToALaterEndWritesItsSnapshotsAndStopsAtTheEnd) {
+  // A completed run's checkpoint holds end + 1 as its next output time: continued to a later
+  // time.end, it wrote no snapshot and stepped past the new end (0.1042 s for 0.1).
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto done = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  ASSERT_EQ(done.status, 0) << done.output;
+  ASSERT_EQ(list_snapshots(out).size(), 4u);
+  ASSERT_EQ(preprocess_dam_break(out, "--set time.end=0.05").status, 0);
+  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto snapshots = list_snapshots(out);
+  ASSERT_EQ(snapshots.size(), 6u);
+  for (std::size_t k = 0; k < snapshots.size(); ++k)
+    EXPECT_NEAR(read_snapshot(snapshots[k]).time, 0.01 * static_cast<double>(k), 1e-12) << k;
+  const auto run = H5File::open_read(run_file_path(out));
+  EXPECT_NEAR(run.attribute_double("/", "end_time"), 0.05, 1e-12);
+  EXPECT_EQ(run.attribute_text("/", "status"), "completed");
+}
+
 TEST(MixedResults, AFreshSolveRemovesTheSnapshotsAndCheckpointOfAnEarlierRun) {
   // A fresh run writing fewer snapshots than the last one had them presented as its own.
   testing::TempDir dir;

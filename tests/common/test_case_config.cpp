@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "bfsph/case_config.hpp"
 #include "bfsph/error.hpp"
 #include "temp_dir.hpp"
@@ -33,6 +35,31 @@ std::string error_of(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+TEST(CaseConfig, ControlCharactersInAStringAreRefusedNamingTheLineAndKey) {
+  // They were written raw into case.resolved.toml and case.h5, which the solver then could not
+  // parse. Tab and newline stay allowed (a description may use them).
+  for (const char* escape : {"\\u0000", "\\u0001", "\\u0007", "\\u001f", "\\u007f", "\\r"}) {
+    SCOPED_TRACE(escape);
+    const auto e = error_of(std::string(minimal) + "[case]\nname = \"x" + escape + "y\"\n");
+    EXPECT_NE(e.find("case.toml:16: case.name holds the control character U+00"), std::string::npos)
+        << e;
+    const auto g =
+        error_of(std::string(minimal) + "[[gauge]]\nname = \"G" + escape + "\"\nx = 0.5\n");
+    EXPECT_NE(g.find("case.toml:16: gauge[0].name holds the control character"), std::string::npos)
+        << g;
+  }
+  EXPECT_EQ(error_of(std::string(minimal) + "[case]\ndescription = \"a\\tb\\nc\"\n"), "");
+}
+
+TEST(CaseConfig, QuotedTextOfEveryCharacterParsesBackUnchanged) {
+  // What the resolved case writes must read back: every byte below 0x80.
+  std::string all;
+  for (int c = 1; c < 0x80; ++c) all += static_cast<char>(c);
+  std::istringstream in("value = " + quote_toml(all) + "\n");
+  const auto parsed = toml::parse(in, "quoted");
+  EXPECT_EQ(parsed.as_table().at("value").as_string().str, all);
 }
 
 TEST(CaseConfig, FillsDefaults) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -280,10 +281,23 @@ class ParameterTable {
     return x;
   }
 
+  // A string without control characters (U+0000-U+001F and U+007F) other than tab and newline:
+  // they reached case.h5 raw, and the solver could not parse its own case back.
   static std::string read_string(const toml::value& v, const ReadContext& ctx,
                                  const std::string& key) {
     if (!v.is_string()) throw type_error(ctx, v, key, "a string");
-    return v.as_string().str;
+    const auto& text = v.as_string().str;
+    for (std::size_t k = 0; k < text.size(); ++k) {
+      const auto c = static_cast<unsigned char>(text[k]);
+      if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7f) {
+        char code[8];
+        std::snprintf(code, sizeof code, "U+%04X", c);
+        throw InputError(where(ctx, v) + ctx.key_prefix + key + " holds the control character " +
+                         code + " at character " + std::to_string(k + 1) +
+                         " (not allowed in a case string)");
+      }
+    }
+    return text;
   }
 
   std::string name_, doc_;

@@ -295,7 +295,8 @@ const ParameterTable<FluidRegionConfig>& fluid_table() {
 const ParameterTable<GaugeConfig>& gauge_table() {
   static const auto t =
       ParameterTable<GaugeConfig>("gauge", "a water-depth gauge (repeatable)")
-          .text("name", &GaugeConfig::name, std::nullopt, "gauge name, used in column names")
+          .name_text("name", &GaugeConfig::name,
+                     "gauge name, used in column and file names ([A-Za-z0-9_.-]+)")
           .real("x", &GaugeConfig::x, std::nullopt, -1e6, 1e6, "gauge position [m]");
   return t;
 }

@@ -62,6 +62,18 @@ TEST(CaseConfig, QuotedTextOfEveryCharacterParsesBackUnchanged) {
   EXPECT_EQ(parsed.as_table().at("value").as_string().str, all);
 }
 
+TEST(CaseConfig, GaugeNamesAreFileAndColumnNames) {
+  // "G,1" broke the gauges.csv header, "a/b" made a plot path under a folder that is not there.
+  for (const char* name : {"G,1", "a/b", "../../x", "G 1", "", "G\\n1", "Gé"}) {
+    SCOPED_TRACE(name);
+    const auto e = error_of(std::string(minimal) + "[[gauge]]\nname = \"" + name + "\"\nx = 0.5\n");
+    EXPECT_NE(e.find("case.toml:16: gauge[0].name = \""), std::string::npos) << e;
+    EXPECT_NE(e.find("a name may hold only letters, digits, '_', '.' and '-'"), std::string::npos)
+        << e;
+  }
+  EXPECT_EQ(error_of(std::string(minimal) + "[[gauge]]\nname = \"G-1.a_b\"\nx = 0.5\n"), "");
+}
+
 TEST(CaseConfig, FillsDefaults) {
   testing::TempDir dir;
   dir.write("bed.csv", "0,0\n1,0\n");

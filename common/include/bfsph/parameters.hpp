@@ -6,7 +6,9 @@
 
 #include <toml.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -119,6 +121,27 @@ class ParameterTable {
             return;
           }
           s.*field = read_string(*v, ctx, key);
+        },
+        [=](const S& s) { return quote_toml(s.*field); });
+    return *this;
+  }
+
+  // A name that becomes part of file names and CSV column names (a gauge's): letters, digits,
+  // '_', '.' and '-' only, so that it can neither leave its folder nor break a CSV header.
+  ParameterTable& name_text(std::string key, std::string S::*field, std::string doc) {
+    add(key, "name ([A-Za-z0-9_.-]+)", "", doc,
+        [=](S& s, const toml::value* v, const ReadContext& ctx) {
+          if (!v) throw missing(ctx, key, doc);
+          const auto text = read_string(*v, ctx, key);
+          const auto bad = std::find_if(text.begin(), text.end(), [](char c) {
+            return !(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ||
+                     c == '-');
+          });
+          if (text.empty() || bad != text.end())
+            throw InputError(where(ctx, *v) + ctx.key_prefix + key + " = " + quote_toml(text) +
+                             ": a name may hold only letters, digits, '_', '.' and '-'" +
+                             (text.empty() ? " and may not be empty" : ""));
+          s.*field = text;
         },
         [=](const S& s) { return quote_toml(s.*field); });
     return *this;

@@ -62,6 +62,79 @@ BottomSamples sample_bed(const BedProfile& profile, const CubicSpline& bed, cons
   return s;
 }
 
+// An upper bound of the water area, in doubles and in time proportional to the bed samples:
+// each level region's depth integrated over its span, each polygon's area within the domain's
+// x-range and above the lowest bed (overlaps counted twice).
+double water_area_bound(const CaseConfig& c, const CubicSpline& bed) {
+  const auto& g = c.geometry;
+  const double ds = fine_spacing(c);
+  double bed_low = bed.value(g.x_min);
+  for (double x = g.x_min; x <= g.x_max; x += ds) bed_low = std::min(bed_low, bed.value(x));
+  double area = 0;
+  for (const auto& f : c.fluid) {
+    if (f.type == "level") {
+      const double a = std::max(g.x_min, *f.x0), b = std::min(g.x_max, *f.x1);
+      if (!(b > a)) continue;
+      const auto n = static_cast<std::size_t>(std::ceil((b - a) / ds));
+      const double step = (b - a) / static_cast<double>(n);
+      for (std::size_t k = 0; k < n; ++k)
+        area +=
+            std::max(0.0, *f.level - bed.value(a + (static_cast<double>(k) + 0.5) * step)) * step;
+      continue;
+    }
+    // Sutherland-Hodgman against x >= x_min, x <= x_max, y >= bed_low, then the shoelace.
+    std::vector<Point2> poly = f.points;
+    const auto clip = [&](auto inside, auto cross) {
+      std::vector<Point2> out;
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const auto& p = poly[k];
+        const auto& q = poly[(k + 1) % poly.size()];
+        if (inside(p)) out.push_back(p);
+        if (inside(p) != inside(q)) out.push_back(cross(p, q));
+      }
+      poly = std::move(out);
+    };
+    const auto at_x = [](double x) {
+      return [x](const Point2& p, const Point2& q) {
+        const double t = (x - p[0]) / (q[0] - p[0]);
+        return Point2{x, p[1] + t * (q[1] - p[1])};
+      };
+    };
+    clip([&](const Point2& p) { return p[0] >= g.x_min; }, at_x(g.x_min));
+    clip([&](const Point2& p) { return p[0] <= g.x_max; }, at_x(g.x_max));
+    clip([&](const Point2& p) { return p[1] >= bed_low; },
+         [&](const Point2& p, const Point2& q) {
+           const double t = (bed_low - p[1]) / (q[1] - p[1]);
+           return Point2{p[0] + t * (q[0] - p[0]), bed_low};
+         });
+    double twice = 0;
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const auto& p = poly[k];
+      const auto& q = poly[(k + 1) % poly.size()];
+      twice += p[0] * q[1] - q[0] * p[1];
+    }
+    area += 0.5 * std::abs(twice);
+  }
+  return area;
+}
+
+// Checked before the water regions are built or a particle is allocated: a huge water polygon
+// or a tiny dx grew the preprocessor's memory without bound (4 GB after 22 s for a polygon
+// 2e12 m wide, and dx = 1e-6 asks for 10^11 particles).
+void require_particle_budget(const CaseConfig& c, const CubicSpline& bed, int wall_layers) {
+  const double dx = c.particles.dx;
+  const double area = water_area_bound(c, bed);
+  const double columns = (c.geometry.x_max - c.geometry.x_min) / dx + 2.0 * wall_layers;
+  const double estimate = area / (dx * dx) + 2.0 * wall_layers * columns;
+  if (estimate <= c.particles.max_count) return;
+  std::ostringstream os;
+  os << c.source.string() << ": about " << std::setprecision(3) << estimate
+     << " particles (water area up to " << area << " m2 at particles.dx = " << dx
+     << " m, and the bed's wall layers) exceed particles.max_count = " << c.particles.max_count
+     << "; raise particles.dx, shrink the water regions, or raise particles.max_count";
+  throw InputError(os.str());
+}
+
 }  // namespace
 
 BedReport check_bed(const BedProfile& profile, const CubicSpline& bed, const CaseConfig& c) {
@@ -137,11 +210,24 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
                             c.geometry.x_max + margin, fine_spacing(c));
   r.bed = check_bed(r.profile, bed, c);
 
+  require_particle_budget(c, bed, r.wall_layers);
   const WaterRegions water = build_water_regions(c, bed, fine_spacing(c));
   r.water_area = water.area;
   Lattice lattice{c.geometry.x_min,        c.geometry.x_max, dx, r.wall_layers, c.geometry.height,
                   c.particles.fit_surface, c.geometry.lid};
   SeedResult seeded = seed_particles(water, bed, lattice);
+  // Water above the side walls' top is held by nothing (only the position clamp), and above a lid
+  // it was dropped; either way the case is not the one described.
+  if (c.geometry.height > 0 && seeded.water_top > seeded.height + 1e-9 * std::max(1.0, dx)) {
+    std::ostringstream os;
+    os << c.source.string() << ": the water reaches " << seeded.water_top
+       << " m above the bed (at x = " << seeded.water_top_xi
+       << " m), above geometry.height = " << c.geometry.height << " m, the top of the "
+       << (c.geometry.lid ? "domain, where the lid is" : "side walls") << "; raise geometry.height"
+       << (c.geometry.lid ? "" : ", or set it to 0 to make the walls twice the deepest water")
+       << ", or lower the water";
+    throw InputError(os.str());
+  }
   if (seeded.particles.count(ParticleKind::fluid) == 0)
     throw InputError(c.source.string() + ": particles.dx = " + format_real(dx) +
                      " leaves no fluid particle in the water regions");

@@ -23,6 +23,10 @@ SeedResult seed_particles(const WaterRegions& water, const CubicSpline& bed,
     const auto& ys = crossings[c];
     for (std::size_t k = 0; k + 1 < ys.size(); k += 2) {
       const double zeta_lo = std::max(0.0, ys[k] - h);
+      if (ys[k + 1] - h > out.water_top) {
+        out.water_top = ys[k + 1] - h;
+        out.water_top_xi = xi;
+      }
       // Water above a lid would sit inside its wall layers: the lid clips it like the bed does.
       const double zeta_hi = lattice.lid ? std::min(ys[k + 1] - h, lid_zeta) : ys[k + 1] - h;
       out.max_depth = std::max(out.max_depth, zeta_hi);

@@ -21,8 +21,10 @@ struct Lattice {
 
 struct SeedResult {
   Particles particles;
-  double height = 0;     // resolved side-wall height
-  double max_depth = 0;  // deepest initial water column above the bed
+  double height = 0;        // resolved side-wall height
+  double max_depth = 0;     // deepest initial water column above the bed
+  double water_top = 0;     // highest water surface above the bed (ζ), before a lid clips it
+  double water_top_xi = 0;  // where it is
 };
 
 SeedResult seed_particles(const WaterRegions& water, const CubicSpline& bed,

@@ -98,7 +98,10 @@ const ParameterTable<ParticlesConfig>& particles_table() {
                    "dx * L/round(L/dx)); false: the plain lattice, V = dx^2, surface staircased")
           .integer("reorder_interval", &ParticlesConfig::reorder_interval, 0, 0, 1000000,
                    "steps between reorderings of the fluid particles in memory by cell, so that "
-                   "neighbours stay close in memory as the flow mixes them; 0 = never");
+                   "neighbours stay close in memory as the flow mixes them; 0 = never")
+          .integer("max_count", &ParticlesConfig::max_count, 50000000, 1, 2000000000,
+                   "the preprocessor refuses a case whose estimated particle count (water area "
+                   "/ dx^2 plus the bed's wall layers) exceeds this, before seeding");
   return t;
 }
 

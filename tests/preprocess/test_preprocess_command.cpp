@@ -116,6 +116,34 @@ const BadInput bad_inputs[] = {
      "[guard]\nenergy_gain = -0.5\n"
      "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
      "case.toml:8: guard.energy_gain = -0.5 is out of range [0.0, 1e+06]"},
+    // Water above the side walls was held by nothing but the position clamp, and above a lid it
+    // was dropped without a word.
+    {"water_above_the_walls", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\nheight = 0.2\n[particles]\n"
+     "dx = 0.05\n[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "the water reaches 0.3 m above the bed (at x = 0.025 m), above geometry.height = 0.2 m, the "
+     "top of the side walls"},
+    {"water_above_the_lid", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\nheight = 0.2\nlid = true\n"
+     "[particles]\ndx = 0.05\n[free_surface]\ndetection = \"none\"\n[[fluid]]\ntype = "
+     "\"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "above geometry.height = 0.2 m, the top of the domain, where the lid is"},
+    // An unbounded particle count: the polygon grew the preprocessor past 4 GB, dx = 1e-6 asked
+    // for 10^11 particles. Refused before the water regions are built.
+    {"huge_polygon", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "[[fluid]]\ntype = \"polygon\"\npoints = [[-1e12, -1e12], [1e12, -1e12], [1e12, 1e12], "
+     "[-1e12, 1e12]]\n",
+     "particles (water area up to 1e+12 m2 at particles.dx = 0.05 m, and the bed's wall layers) "
+     "exceed particles.max_count = 50000000"},
+    {"tiny_dx", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 1e-6\n"
+     "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "about 1.5e+11 particles"},
+    {"over_the_raised_limit", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "max_count = 50\n[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "exceed particles.max_count = 50;"},
 };
 
 void PrintTo(const BadInput& bad, std::ostream* os) {

@@ -35,6 +35,7 @@ struct ParticlesConfig {
   int wall_layers = 0;  // 0 = enough layers to fill the kernel support
   bool fit_surface = true;
   int reorder_interval = 0;  // steps between reorderings of the fluid in memory; 0 = never
+  int max_count = 50000000;  // the preprocessor refuses a case estimated to need more particles
 };
 
 struct PhysicsConfig {

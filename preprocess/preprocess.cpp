@@ -4,6 +4,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iomanip>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -323,9 +324,37 @@ std::string settle_previous_run(const fs::path& out, const CaseData& new_case) {
          "previous case in " + out.string() + " (other physics or particles)";
 }
 
+// Every file the three stages write into OUT, or remove from it (settle_previous_run): none may
+// be an input of the case, or `-o` into the case's own folder replaced the user's survey.
+void require_outputs_apart_from_inputs(const CaseConfig& c, const fs::path& out) {
+  std::vector<std::pair<fs::path, std::string>> inputs = {{c.source, "the case file"},
+                                                          {c.geometry.bottom, "geometry.bottom"}};
+  for (std::size_t k = 0; k < c.references.size(); ++k)
+    inputs.push_back({c.references[k].file, "reference[" + std::to_string(k) + "].file"});
+  std::error_code ec;
+  const auto out_abs = fs::weakly_canonical(fs::absolute(out), ec);
+  for (const auto& [input, key] : inputs) {
+    const auto in_abs = fs::weakly_canonical(fs::absolute(input), ec);
+    const auto rel = in_abs.lexically_relative(out_abs);
+    if (rel.empty() || rel.begin()->string() == "..") continue;  // not inside OUT
+    const std::string first = rel.begin()->string();
+    const bool single = std::next(rel.begin()) == rel.end();
+    static const std::set<std::string> files = {
+        "case.h5",           "case.resolved.toml", "bottom.csv",    "initial.vtu", "run.h5",
+        "checkpoint.h5",     "solve.log",          "particles.pvd", "gauges.csv",  "front.csv",
+        "cavity_energy.csv", "summary.json",       ".lock"};
+    const bool clash = (single && files.count(first)) ||
+                       (!single && (first == "snapshots" || first == "vtk" || first == "plots"));
+    if (clash)
+      throw InputError(input.string() + " (" + key + ") is an output of bfsph in " + out.string() +
+                       " and would be overwritten or removed; choose another output folder (-o)");
+  }
+}
+
 }  // namespace
 
 std::string write_outputs(const PreprocessResult& r, const std::filesystem::path& out_dir) {
+  require_outputs_apart_from_inputs(r.config, out_dir);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw RunError(out_dir.string() + ": cannot create the output folder: " + ec.message());

@@ -190,6 +190,43 @@ TEST(PreprocessCommand, AFinelySampledWaterRegionNeedsNoStackInProportionToItsSi
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "case.h5"));
 }
 
+TEST(PreprocessCommand, AnOutputThatIsAnInputOfTheCaseIsRefused) {
+  // -o into the case's own folder replaced the user's bed, named bottom.csv, with the samples
+  // table; the next preprocess then read that table as the bed, silently.
+  testing::TempDir dir;
+  const std::string bed = "x,z\n0,0\n0.5,0.05\n1,0\n";
+  dir.write("C/bottom.csv", bed);
+  std::string text = good_case;
+  text.replace(text.find("%BED%"), 5, "bottom.csv");
+  const auto case_file = dir.write("C/case.toml", text);
+  const auto r = run_preprocess(case_file, dir.path() / "C");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find("C/bottom.csv (geometry.bottom) is an output of bfsph in"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(testing::read_file_bytes(dir.path() / "C" / "bottom.csv"), bed);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "C" / "case.h5"));
+  // The case file itself, as the resolved case's name.
+  dir.write("D/bed.csv", bed);
+  text = good_case;
+  text.replace(text.find("%BED%"), 5, "bed.csv");
+  const auto resolved = dir.write("D/case.resolved.toml", text);
+  const auto r2 = run_preprocess(resolved, dir.path() / "D" / ".");
+  EXPECT_EQ(r2.status, 1) << r2.output;
+  EXPECT_NE(r2.output.find("case.resolved.toml (the case file) is an output of bfsph"),
+            std::string::npos)
+      << r2.output;
+  EXPECT_EQ(testing::read_file_bytes(resolved), text);
+  // The case's folder as OUT is fine when nothing clashes.
+  const auto r3 = run_preprocess(dir.path() / "D" / "case.resolved.toml", dir.path() / "D" / "out");
+  EXPECT_EQ(r3.status, 0) << r3.output;
+  dir.write("D/case.toml", text);
+  const auto r4 = run_preprocess(dir.path() / "D" / "case.toml", dir.path() / "D");
+  EXPECT_EQ(r4.status, 0) << r4.output;
+  EXPECT_EQ(testing::read_file_bytes(dir.path() / "D" / "bed.csv"), bed);
+}
+
 TEST(PreprocessCommand, MissingCaseFileIsAnError) {
   testing::TempDir dir;
   const auto r = run_preprocess(dir.path() / "nope.toml", dir.path() / "out");

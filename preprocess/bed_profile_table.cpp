@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -53,18 +54,30 @@ BedProfile parse_profile_table(std::istream& in, const std::string& name) {
   while (std::getline(in, line)) {
     ++number;
     const std::string where = name + ":" + std::to_string(number);
+    // A spreadsheet's "CSV UTF-8" begins with a byte-order mark: left in place, it made the first
+    // line unparsable, and a first line of numbers was then dropped as if it were the header.
+    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     auto fields = split_fields(line);
     if (fields.empty()) continue;
     double x = 0, z = 0;
-    const bool ok = fields.size() >= 2 && parse_number(fields[0], x) && parse_number(fields[1], z);
+    const bool ok = fields.size() == 2 && parse_number(fields[0], x) && parse_number(fields[1], z);
     if (!ok) {
-      double dummy;
-      if (header_allowed && !parse_number(fields[0], dummy)) {
-        header_allowed = false;  // a header line: names, not numbers
+      // The header: the first line, and names only (a line holding a number is data).
+      const bool names_only = std::none_of(fields.begin(), fields.end(), [](const auto& f) {
+        double dummy;
+        return parse_number(f, dummy);
+      });
+      if (header_allowed && names_only) {
+        header_allowed = false;
         continue;
       }
-      throw InputError(where + ": expected two numbers \"x, z\" (metres), got \"" + line + "\"");
+      // Fields past the second were ignored: "0,0;0,3" (decimal commas) read as a flat bed.
+      throw InputError(where + ": expected two numbers \"x, z\" (metres), got \"" + line + "\"" +
+                       (fields.size() > 2 ? " (" + std::to_string(fields.size()) +
+                                                " fields; decimal commas are not read: write "
+                                                "0.5, not 0,5)"
+                                          : ""));
     }
     header_allowed = false;
     if (!std::isfinite(x) || !std::isfinite(z))

@@ -50,6 +50,36 @@ TEST(BedTable, NonFiniteValueIsRejected) {
   EXPECT_NE(error_of("bed.csv", "0,0\n1,inf\n").find("non-finite"), std::string::npos);
 }
 
+TEST(BedTable, ALeadingByteOrderMarkIsStripped) {
+  // A spreadsheet's "CSV UTF-8": the mark made the first line unparsable, which was then dropped
+  // as the header (3 points of 4, silently), or blamed the coverage.
+  testing::TempDir dir;
+  auto p = read_bed_profile(dir.write("bed.csv", "\xEF\xBB\xBF-0.5,0.2\n0,0\n0.5,0.05\n1,0\n"),
+                            "bottom", 0.01);
+  ASSERT_EQ(p.x.size(), 4u);
+  EXPECT_DOUBLE_EQ(p.x[0], -0.5);
+  p = read_bed_profile(dir.write("header.csv", "\xEF\xBB\xBFx,z\n0,0\n1,0\n"), "bottom", 0.01);
+  EXPECT_EQ(p.x.size(), 2u);
+}
+
+TEST(BedTable, ExtraFieldsAreRefusedNotIgnored) {
+  // Decimal commas with ';' between the columns: "0,0;0,3" read as (0, 0), a flat bed.
+  auto msg = error_of("bed.csv", "x;z\n0,0;0,0\n1,0;0,3\n2,0;0,0\n");
+  EXPECT_NE(msg.find("bed.csv:2: expected two numbers"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("4 fields; decimal commas are not read"), std::string::npos) << msg;
+  msg = error_of("bed.csv", "0,0\n0.5,0 m\n1,0\n");
+  EXPECT_NE(msg.find("bed.csv:2: expected two numbers"), std::string::npos) << msg;
+  msg = error_of("bed.csv", "x,z,note\n0,0,a\n1,0,b\n");
+  EXPECT_NE(msg.find("bed.csv:2: expected two numbers"), std::string::npos) << msg;
+}
+
+TEST(BedTable, AFirstLineWithANumberIsDataNotAHeader) {
+  // Only names make a header: a first line holding a number was dropped when its first field
+  // was not one.
+  const auto msg = error_of("bed.csv", "x,0.2\n0,0\n0.5,0.05\n1,0\n");
+  EXPECT_NE(msg.find("bed.csv:1: expected two numbers"), std::string::npos) << msg;
+}
+
 TEST(BedTable, NeedsTwoPoints) {
   const auto msg = error_of("bed.csv", "x,z\n0,0\n");
   EXPECT_NE(msg.find("at least two points, found 1"), std::string::npos) << msg;

@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "bed_profile.hpp"
 #include "bfsph/error.hpp"
@@ -93,7 +94,18 @@ BedProfile parse_profile_table(std::istream& in, const std::string& name) {
 }
 
 void require_function_of_x(const BedProfile& p) {
+  // Points closer than this are one point: 1e-310 apart (a sub-normal spacing) made the spline
+  // non-finite, which CGAL then met as a floating-point exception (SIGFPE).
+  const double length = p.x.empty() ? 0 : p.x.back() - p.x.front();
+  const double min_spacing = 1e-9 * std::max(std::abs(length), 1e-300);
   for (std::size_t k = 1; k < p.x.size(); ++k) {
+    if (p.x[k] > p.x[k - 1] && !(p.x[k] - p.x[k - 1] >= min_spacing)) {
+      std::ostringstream os;
+      os << p.origin[k] << ": the bed point x = " << p.x[k] << " lies " << p.x[k] - p.x[k - 1]
+         << " m from the previous one, closer than 1e-9 of the bed's length (" << length
+         << " m); merge the two points";
+      throw InputError(os.str());
+    }
     if (p.x[k] > p.x[k - 1]) continue;
     const char* what = p.x[k] == p.x[k - 1] ? "a vertical segment" : "an overhang";
     throw InputError(p.origin[k] + ": the bed is not a function of x (" + what + "): point (" +

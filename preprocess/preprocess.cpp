@@ -155,6 +155,13 @@ BedReport check_bed(const BedProfile& profile, const CubicSpline& bed, const Cas
   for (double x = g.x_min; x <= g.x_max; x += ds) {
     deviation_at(x, profile_value(profile, x));
     const auto b = bed(x);
+    // A non-finite spline passed every comparison below (NaN > max is false) and reached CGAL.
+    if (!std::isfinite(b.h) || !std::isfinite(b.dh) || !std::isfinite(b.d2h)) {
+      std::ostringstream os;
+      os << g.bottom.string() << ": the bed's spline is not finite at x = " << x << " (h = " << b.h
+         << ", h' = " << b.dh << ", h'' = " << b.d2h << "); check the bed points near there";
+      throw InputError(os.str());
+    }
     if (std::abs(b.dh) > r.max_slope) {
       r.max_slope = std::abs(b.dh);
       r.slope_x = x;
@@ -164,7 +171,7 @@ BedReport check_bed(const BedProfile& profile, const CubicSpline& bed, const Cas
       r.curvature_x = x;
     }
   }
-  if (r.max_slope > g.max_slope) {
+  if (!(r.max_slope <= g.max_slope)) {
     std::ostringstream os;
     os << g.bottom.string() << ": the bed slope |dh/dx| reaches " << r.max_slope
        << " at x = " << r.slope_x << ", above geometry.max_slope = " << g.max_slope

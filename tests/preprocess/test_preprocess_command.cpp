@@ -116,6 +116,12 @@ const BadInput bad_inputs[] = {
      "[guard]\nenergy_gain = -0.5\n"
      "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
      "case.toml:8: guard.energy_gain = -0.5 is out of range [0.0, 1e+06]"},
+    // Bed points closer than the smallest normal double made the spline non-finite: SIGFPE in
+    // CGAL, past a slope check that NaN passed.
+    {"subnormal_spacing", "bed.csv", "x,z\n0,0\n1e-310,0\n1,0\n", good_case,
+     "bed.csv:3: the bed point x = 1e-310 lies 1e-310 m from the previous one, closer than 1e-9"},
+    {"smallest_spacing", "bed.csv", "x,z\n0,0\n4.9e-324,0\n1,0\n", good_case,
+     "bed.csv:3: the bed point x = 4.94066e-324 lies"},
     // Water above the side walls was held by nothing but the position clamp, and above a lid it
     // was dropped without a word.
     {"water_above_the_walls", "bed.csv", "0,0\n1,0\n",

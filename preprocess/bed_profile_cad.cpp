@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 
 #include "bed_profile.hpp"
 #include "bfsph/error.hpp"
@@ -15,6 +16,8 @@ namespace {
 struct Polyline {
   int tag;
   std::vector<double> x, y;
+  double z_min = std::numeric_limits<double>::infinity();   // of the samples: a bed drawn in
+  double z_max = -std::numeric_limits<double>::infinity();  // the x-z plane is told by these
 };
 
 // gmsh keeps global state: one session per import, finalized on every exit path.
@@ -49,6 +52,8 @@ Polyline sample_parametric(int tag, double spacing) {
     for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) {
       p.x.push_back(xyz[k]);
       p.y.push_back(xyz[k + 1]);
+      p.z_min = std::min(p.z_min, xyz[k + 2]);
+      p.z_max = std::max(p.z_max, xyz[k + 2]);
     }
     return p;
   };
@@ -86,6 +91,8 @@ Polyline sample_discrete(int tag) {
     gmsh::model::mesh::getNode(node, xyz, param);
     p.x.push_back(xyz[0]);
     p.y.push_back(xyz[1]);
+    p.z_min = std::min(p.z_min, xyz[2]);
+    p.z_max = std::max(p.z_max, xyz[2]);
     if (!next.count(node) || next[node] == start) break;
     node = next[node];
   }
@@ -109,6 +116,25 @@ BedProfile chain(std::vector<Polyline> curves, const std::string& file) {
   std::sort(curves.begin(), curves.end(), [](const Polyline& a, const Polyline& b) {
     return a.x.front() < b.x.front();
   });
+  // Curves that do not meet were joined by a straight line, silently: a gap is an error in the
+  // model (tolerance: 1e-6 of the bed's length, for CAD round-off).
+  double x_lo = curves.front().x.front(), x_hi = x_lo;
+  for (const auto& c : curves) {
+    x_lo = std::min(x_lo, c.x.front());
+    x_hi = std::max(x_hi, c.x.back());
+  }
+  const double tolerance = 1e-6 * std::max(x_hi - x_lo, 1e-300);
+  for (std::size_t k = 1; k < curves.size(); ++k) {
+    const auto& a = curves[k - 1];
+    const auto& b = curves[k];
+    if (std::hypot(b.x.front() - a.x.back(), b.y.front() - a.y.back()) > tolerance) {
+      std::ostringstream os;
+      os << file << ": curve " << a.tag << " ends at (" << a.x.back() << ", " << a.y.back()
+         << ") but the next one, curve " << b.tag << ", begins at (" << b.x.front() << ", "
+         << b.y.front() << "): the bed has a gap there; join the curves in the model";
+      throw InputError(os.str());
+    }
+  }
   BedProfile out;
   for (const auto& c : curves) {
     for (std::size_t k = 0; k < c.x.size(); ++k) {
@@ -168,19 +194,23 @@ BedProfile read_cad_bed(const std::filesystem::path& file, const std::string& gr
   }
   std::vector<Polyline> curves;
   bool grouped = false;
+  std::vector<std::string> other_groups;
   try {
     gmsh::vectorpair groups;
     gmsh::model::getPhysicalGroups(groups, 1);
     for (const auto& [dim, tag] : groups) {
       std::string physical;
       gmsh::model::getPhysicalName(dim, tag, physical);
-      if (physical != group) continue;
+      if (physical != group) {
+        other_groups.push_back(physical);
+        continue;
+      }
       std::vector<int> tags;
       gmsh::model::getEntitiesForPhysicalGroup(dim, tag, tags);
       for (int t : tags) curves.push_back(sample_curve(t, sample_spacing));
       grouped = true;
     }
-    if (!grouped) {
+    if (!grouped && other_groups.empty()) {
       gmsh::vectorpair entities;
       gmsh::model::getEntities(entities, 1);
       for (const auto& [dim, tag] : entities) curves.push_back(sample_curve(tag, sample_spacing));
@@ -188,12 +218,42 @@ BedProfile read_cad_bed(const std::filesystem::path& file, const std::string& gr
   } catch (...) {
     throw InputError(name + ": cannot sample the model's curves: " + last_gmsh_error());
   }
+  // The lower envelope of every curve stands in for a model without physical curves; one whose
+  // curves are grouped under other names was misread that way without a word.
+  if (!grouped && !other_groups.empty()) {
+    std::string names;
+    for (const auto& n : other_groups) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+    throw InputError(name + ": the model's physical curves are " + names + ", none is \"" +
+                     group + "\" (geometry.bottom_group); name the bed's curves \"" + group +
+                     "\" or set geometry.bottom_group");
+  }
   curves.erase(std::remove_if(curves.begin(), curves.end(),
                               [](const Polyline& c) { return c.x.size() < 2; }),
                curves.end());
   if (curves.empty())
     throw InputError(name + ": the model has no curves" +
                      (grouped ? " in the physical group \"" + group + "\"" : std::string()));
+  // bfsph reads the bed as y over x. A model drawn in the x-z plane (z up, y = 0) read as a flat
+  // bed, silently.
+  double y_min = curves.front().y.front(), y_max = y_min, x_min = curves.front().x.front(),
+         x_max = x_min, z_min = curves.front().z_min, z_max = curves.front().z_max;
+  for (const auto& c : curves) {
+    const auto [ylo, yhi] = std::minmax_element(c.y.begin(), c.y.end());
+    const auto [xlo, xhi] = std::minmax_element(c.x.begin(), c.x.end());
+    y_min = std::min(y_min, *ylo);
+    y_max = std::max(y_max, *yhi);
+    x_min = std::min(x_min, *xlo);
+    x_max = std::max(x_max, *xhi);
+    z_min = std::min(z_min, c.z_min);
+    z_max = std::max(z_max, c.z_max);
+  }
+  const double span = std::max(x_max - x_min, 1e-300);
+  if (y_max - y_min <= 1e-12 * span && z_max - z_min > 1e-9 * span) {
+    std::ostringstream os;
+    os << name << ": the model lies in the x-z plane (y = " << y_min << " everywhere, z from "
+       << z_min << " to " << z_max << " m); bfsph reads the bed as y over x, so draw it with y up";
+    throw InputError(os.str());
+  }
   BedProfile profile = grouped ? chain(std::move(curves), name) : lower_envelope(curves, name);
   if (profile.x.size() < 2)
     throw InputError(name + ": the bed from the model has fewer than two points");

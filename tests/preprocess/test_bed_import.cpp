@@ -140,6 +140,40 @@ TEST(BedCad, WithoutTheGroupTheLowerEnvelopeIsTheBed) {
   expect_same_bed(csv, geo, 0.2);
 }
 
+TEST(BedCad, AModelInTheXzPlaneIsRefused) {
+  // z up and y = 0 everywhere: read as y over x, a flat bed, silently.
+  const auto msg =
+      error_of("xz.geo",
+               "Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0.05};\nPoint(3) = {2, 0, 0};\n"
+               "Line(1) = {1, 2};\nLine(2) = {2, 3};\nPhysical Curve(\"bottom\") = {1, 2};\n");
+  EXPECT_NE(msg.find("xz.geo: the model lies in the x-z plane (y = 0 everywhere, z from 0 to "
+                     "0.05 m)"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(BedCad, AGapBetweenTheBedsCurvesIsRefused) {
+  // Joined by a straight line before, silently.
+  const auto msg =
+      error_of("gap.geo",
+               "Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0};\nPoint(3) = {1.2, 0, 0};\n"
+               "Point(4) = {2, 0, 0};\nLine(1) = {1, 2};\nLine(2) = {3, 4};\n"
+               "Physical Curve(\"bottom\") = {1, 2};\n");
+  EXPECT_NE(msg.find("gap.geo: curve 1 ends at (1, 0) but the next one, curve 2, begins at "
+                     "(1.2, 0): the bed has a gap there"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(BedCad, PhysicalCurvesOfOtherNamesAreNotTheBed) {
+  // A model whose only group is "bed" fell back to the lower envelope of every curve.
+  const auto msg = error_of("bed.geo", sill_geo("Physical Curve(\"bed\") = {1, 2, 3, 4};\n"));
+  EXPECT_NE(msg.find("bed.geo: the model's physical curves are \"bed\", none is \"bottom\" "
+                     "(geometry.bottom_group)"),
+            std::string::npos)
+      << msg;
+}
+
 TEST(BedCad, CurvedCadCurveIsSampledDensely) {
   testing::TempDir dir;
   // A circular arc bump of radius 1 centred at (1, -0.8): the bed is y = sqrt(1 - (x-1)^2) - 0.8.

@@ -459,6 +459,54 @@ double CaseConfig::support_radius() const {
 
 namespace {
 
+// toml11 parses nested arrays and inline tables recursively: 10^4 levels overflowed the stack
+// (SIGSEGV). A case needs a few (a polygon's points are two deep), so deeper text is refused
+// before it is parsed. Brackets inside strings and comments, and table headers, do not count.
+constexpr int max_toml_nesting = 64;
+
+// `document`: a whole file, whose lines may begin with a [table] header; else one value.
+void require_shallow_toml(const std::string& text, const std::string& name, bool document) {
+  int depth = 0, line = 1;
+  bool line_start = document;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '\n') {
+      ++line;
+      line_start = document;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    const bool at_line_start = line_start;
+    line_start = false;
+    if (c == '#') {
+      while (k + 1 < text.size() && text[k + 1] != '\n') ++k;
+    } else if (c == '"' || c == '\'') {
+      const bool multi = text.compare(k, 3, std::string(3, c)) == 0;
+      const std::string close = multi ? std::string(3, c) : std::string(1, c);
+      for (k += close.size(); k < text.size(); ++k) {
+        if (text[k] == '\n') ++line;
+        if (c == '"' && text[k] == '\\') {
+          if (k + 1 < text.size() && text[k + 1] == '\n') ++line;
+          ++k;  // an escaped character
+        } else if (text.compare(k, close.size(), close) == 0) {
+          k += close.size() - 1;
+          break;
+        } else if (!multi && text[k] == '\n') {
+          break;  // unterminated: the parser names it
+        }
+      }
+    } else if (c == '[' && depth == 0 && at_line_start) {
+      while (k + 1 < text.size() && text[k + 1] != '\n' && text[k + 1] != '#') ++k;  // [header]
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_toml_nesting)
+        throw InputError(name + ":" + std::to_string(line) + ": arrays or inline tables nested " +
+                         "deeper than " + std::to_string(max_toml_nesting) + " levels");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 // "section.key=value" (value in TOML syntax) replaces or adds that key before validation.
 void apply_override(toml::value& root, const std::string& assignment) {
   const std::string source = "--set " + assignment;
@@ -468,6 +516,7 @@ void apply_override(toml::value& root, const std::string& assignment) {
     throw InputError(source + ": expected section.key=value");
   const std::string section = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  require_shallow_toml(assignment.substr(eq + 1), "--set " + assignment.substr(0, eq), false);
   std::istringstream in("value = " + assignment.substr(eq + 1));
   toml::value parsed;
   try {
@@ -487,6 +536,7 @@ void apply_override(toml::value& root, const std::string& assignment) {
 CaseConfig parse_case_text(const std::string& text, const std::string& name,
                            const std::filesystem::path& base_dir, bool check_paths,
                            const std::vector<std::string>& overrides) {
+  require_shallow_toml(text, name, true);
   std::istringstream in(text);
   toml::value root;
   try {

@@ -74,6 +74,39 @@ TEST(CaseConfig, GaugeNamesAreFileAndColumnNames) {
   EXPECT_EQ(error_of(std::string(minimal) + "[[gauge]]\nname = \"G-1.a_b\"\nx = 0.5\n"), "");
 }
 
+TEST(CaseConfig, DeepNestingIsRefusedBeforeParsing) {
+  // toml11 recurses once per level: 10^4 nested arrays or 2·10^4 inline tables overflowed the
+  // stack (SIGSEGV), as did a --set value of 1.2·10^4 levels.
+  const auto error_of_text = [](const std::string& text,
+                                const std::vector<std::string>& overrides = {}) -> std::string {
+    try {
+      parse_case_text(text, "deep.toml", ".", false, overrides);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string arrays = "a = " + std::string(10000, '[') + std::string(10000, ']') + "\n";
+  auto e = error_of_text(std::string(minimal) + arrays);
+  EXPECT_NE(e.find("deep.toml:15: arrays or inline tables nested deeper than 64 levels"),
+            std::string::npos)
+      << e.substr(0, 300);
+  std::string tables = "a = ";
+  for (int k = 0; k < 20000; ++k) tables += "{b=";
+  tables += "1" + std::string(20000, '}') + "\n";
+  e = error_of_text(std::string(minimal) + tables);
+  EXPECT_NE(e.find("deep.toml:15: arrays or inline tables nested deeper"), std::string::npos)
+      << e.substr(0, 300);
+  e = error_of_text(minimal, {"case.name=" + std::string(12000, '[') + std::string(12000, ']')});
+  EXPECT_NE(e.find("--set case.name:1: arrays or inline tables nested deeper"), std::string::npos)
+      << e.substr(0, 300);
+  EXPECT_LT(e.size(), 200u);
+  // Brackets in strings and comments, and table headers, are not nesting.
+  e = error_of_text(std::string(minimal) + "[case]\nname = \"" + std::string(100, '[') + "\" # " +
+                    std::string(100, '{') + "\n");
+  EXPECT_EQ(e.find("nested"), std::string::npos) << e;
+}
+
 TEST(CaseConfig, FillsDefaults) {
   testing::TempDir dir;
   dir.write("bed.csv", "0,0\n1,0\n");

@@ -1,8 +1,10 @@
 // bfsph-solve OUT [--threads N] [--restart] [--max-steps N]
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
@@ -27,6 +29,25 @@ CLI::Validator at_least_one() {
       "INT >= 1");
 }
 
+// --threads 100000 crashed in OpenMP (thread creation failed) and 30000 on 2 cores ran 10^4
+// times slower without a word: at most 4 threads per core.
+unsigned max_threads() {
+  return 4 * std::max(1u, std::thread::hardware_concurrency());
+}
+
+CLI::Validator thread_count() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        long long value = 0;
+        const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (err != std::errc() || end != text.data() + text.size() || value <= max_threads())
+          return {};
+        return "at most " + std::to_string(max_threads()) + " (4 per core of this machine's " +
+               std::to_string(max_threads() / 4) + "), got " + text;
+      },
+      "INT <= 4 per core");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,7 +56,8 @@ int main(int argc, char** argv) {
   std::string out_dir;
   app.add_option("out", out_dir, "folder written by bfsph-preprocess (holds case.h5)")->required();
   app.add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
-      ->check(at_least_one());
+      ->check(at_least_one())
+      ->check(thread_count());
   app.add_flag("--restart", options.restart, "continue from OUT/checkpoint.h5");
   app.add_option("--max-steps", options.max_steps,
                  "stop after this many steps, writing a checkpoint (for chunked runs and tests)")

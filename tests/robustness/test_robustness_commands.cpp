@@ -588,6 +588,8 @@ const BadCommandLine bad_command_lines[] = {
     {"solve_threads_zero", "solve", "%OUT% --threads 0", "--threads: must be at least 1, got 0"},
     {"solve_threads_negative", "solve", "%OUT% --threads -2", "--threads: must be at least 1"},
     {"solve_threads_text", "solve", "%OUT% --threads many", "--threads"},
+    // Thread creation failed in OpenMP (SIGSEGV); 4 per core is the most.
+    {"solve_threads_huge", "solve", "%OUT% --threads 100000", "--threads: at most "},
     {"solve_max_steps_zero", "solve", "%OUT% --max-steps 0", "--max-steps: must be at least 1"},
     {"solve_unknown_option", "solve", "%OUT% --bogus", "--bogus"},
     {"solve_no_folder", "solve", "--quiet", "out is required"},

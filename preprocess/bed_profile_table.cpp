@@ -126,8 +126,11 @@ BedProfile read_bed_profile(const std::filesystem::path& file, const std::string
                             double sample_spacing) {
   auto ext = file.extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (!std::filesystem::is_regular_file(file))
-    throw InputError(file.string() + ": no such bed file");
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) throw InputError(file.string() + ": no such bed file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(file.string() + ": is not a regular file (a folder, FIFO or device)");
   BedProfile profile;
   if (ext == ".csv" || ext == ".txt" || ext == ".dat" || ext == ".xy" || ext == ".xyz")
     profile = read_profile_table(file);

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
     // Before anything in OUT is read or written: a second solver would remove the first one's
     // temporaries and interleave its outputs with them.
     const auto lock = bfsph::FolderLock::acquire(options.out_dir, "solved");
+    bfsph::solver::require_snapshot_folder(options.out_dir);
     auto data = bfsph::read_case_file(options.out_dir / "case.h5");
     if (options.restart) {
       // Checked before anything is written (solve.log included): a checkpoint or run.h5 of

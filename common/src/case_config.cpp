@@ -549,9 +549,14 @@ CaseConfig parse_case_text(const std::string& text, const std::string& name,
 }
 
 CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  // Checked before opening: a FIFO without a writer blocked the open for ever.
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) throw InputError(file.string() + ": no such case file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(file.string() + ": is not a regular file (a folder, FIFO or device)");
   std::ifstream in(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file) || !in)
-    throw InputError(file.string() + ": cannot read the case file");
+  if (!in) throw InputError(file.string() + ": cannot read the case file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   auto dir = std::filesystem::absolute(file).parent_path();

@@ -1,6 +1,11 @@
 #include "bfsph/h5_file.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 
 #include "bfsph/error.hpp"
 
@@ -43,11 +48,28 @@ H5File H5File::create(const std::filesystem::path& path) {
 
 H5File H5File::open_read(const std::filesystem::path& path) {
   silence_hdf5();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such file");
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw InputError(path.string() + ": no such file");
+  if (std::filesystem::is_directory(status))
+    throw InputError(path.string() + ": is a folder, not an HDF5 file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path.string() + ": is not a regular file (a FIFO, socket or device)");
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw InputError(path.string() + ": not an HDF5 file (truncated or corrupted?)");
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id < 0) throw InputError(path.string() + ": cannot open HDF5 file (corrupted?)");
+  if (id < 0) {
+    // HDF5 locks a file it opens for writing (flock): a file held open by h5py or HDFView is
+    // not corrupted, and the message should say which it is.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    const bool locked = fd >= 0 && ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    if (fd >= 0) ::close(fd);
+    if (locked)
+      throw InputError(path.string() +
+                       ": is open for writing in another program (its HDF5 file lock is held: "
+                       "h5py, HDFView?); close it there and try again");
+    throw InputError(path.string() + ": cannot open HDF5 file (corrupted?)");
+  }
   return H5File(id, path);
 }
 

@@ -380,10 +380,21 @@ Snapshot read_snapshot(const fs::path& path) {
   return s;
 }
 
+void require_snapshot_folder(const fs::path& out_dir) {
+  const auto dir = snapshot_dir(out_dir);
+  std::error_code ec;
+  const auto status = fs::symlink_status(dir, ec);
+  if (fs::exists(status) && !fs::is_directory(fs::status(dir, ec)))
+    throw InputError(dir.string() +
+                     ": is not a folder (bfsph-solve writes the snapshots there); "
+                     "move it away");
+}
+
 std::vector<fs::path> list_snapshots(const fs::path& out_dir) {
   const auto dir = snapshot_dir(out_dir);
   std::vector<std::pair<std::int64_t, fs::path>> found;
   std::error_code ec;
+  require_snapshot_folder(out_dir);
   if (!fs::is_directory(dir, ec)) return {};
   for (const auto& entry : fs::directory_iterator(dir)) {
     const auto index = snapshot_index(entry.path().filename().string());

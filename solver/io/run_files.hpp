@@ -128,8 +128,13 @@ struct Snapshot {
 // inconsistent file.
 Snapshot read_snapshot(const std::filesystem::path& path);
 
+// Throws InputError naming OUT/snapshots if it exists and is not a folder (a run would fail
+// on its first snapshot, and a postprocess would see none).
+void require_snapshot_folder(const std::filesystem::path& out_dir);
+
 // The snapshot files in OUT/snapshots in output order; temporary files (names beginning with '.')
-// and anything not named snap_<digits>.h5 are ignored. Empty if the folder does not exist.
+// and anything not named snap_<digits>.h5 are ignored. Empty if the folder does not exist;
+// require_snapshot_folder() first.
 std::vector<std::filesystem::path> list_snapshots(const std::filesystem::path& out_dir);
 
 // ---- checkpoint ---------------------------------------------------------------------------------

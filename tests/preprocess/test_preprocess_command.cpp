@@ -233,6 +233,27 @@ TEST(PreprocessCommand, AnOutputThatIsAnInputOfTheCaseIsRefused) {
   EXPECT_EQ(testing::read_file_bytes(dir.path() / "D" / "bed.csv"), bed);
 }
 
+TEST(PreprocessCommand, AFolderOrAFifoAsAnInputIsNamedAndDoesNotHang) {
+  // A FIFO without a writer as the case file blocked the preprocessor for ever; a folder as the
+  // bed was "no such file".
+  testing::TempDir dir;
+  ASSERT_EQ(testing::run_command("mkfifo " + testing::quoted(dir.path() / "fifo.toml")).status, 0);
+  const auto r = testing::run_command("timeout 20 " + std::string(BFSPH_PREPROCESS) + " " +
+                                      testing::quoted(dir.path() / "fifo.toml") + " -o " +
+                                      testing::quoted(dir.path() / "out"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("fifo.toml: is not a regular file"), std::string::npos) << r.output;
+  std::filesystem::create_directories(dir.path() / "bed.csv");
+  std::string text = good_case;
+  text.replace(text.find("%BED%"), 5, "bed.csv");
+  const auto r2 = run_preprocess(dir.write("case.toml", text), dir.path() / "out");
+  EXPECT_EQ(r2.status, 1) << r2.output;
+  EXPECT_NE(r2.output.find("geometry.bottom = \"bed.csv\": is not a regular file"),
+            std::string::npos)
+      << r2.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
 TEST(PreprocessCommand, MissingCaseFileIsAnError) {
   testing::TempDir dir;
   const auto r = run_preprocess(dir.path() / "nope.toml", dir.path() / "out");

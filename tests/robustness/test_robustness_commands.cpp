@@ -572,6 +572,85 @@ TEST(MixedResults, PostprocessRefusesSnapshotsOfAnotherCaseNamingBothFiles) {
   expect_same_contents(before, contents(other));
 }
 
+// ---- 3d. messages that name the real cause ------------------------------------------------------
+
+Run h5py(const fs::path& file, const std::string& edit) {
+  return run_command("/usr/bin/python3 -c 'import sys, h5py; h = h5py.File(sys.argv[1], \"r+\"); " +
+                     edit + "' " + quoted(file));
+}
+
+TEST(Messages, NameTheRealCauseOfAnUnreadableInput) {
+  testing::TempDir dir;
+  const auto base = dir.path() / "base";
+  ASSERT_EQ(preprocess_dam_break(base, "").status, 0);
+  const auto solve_in = [&](const fs::path& out, const std::string& args) {
+    return run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 " + args);
+  };
+  int k = 0;
+  const auto fresh = [&] {
+    const auto out = dir.path() / ("out" + std::to_string(k++));
+    fs::copy(base, out, fs::copy_options::recursive);
+    return out;
+  };
+  {
+    // Held open for writing by h5py: locked, not "corrupted?".
+    const auto out = fresh();
+    const auto ready = dir.path() / "ready";
+    const auto holder = run_command(
+        "(/usr/bin/python3 -c 'import sys, time, h5py; f = h5py.File(sys.argv[1], \"r+\"); "
+        "open(sys.argv[2], \"w\").close(); time.sleep(20)' " +
+        quoted(out / "case.h5") + " " + quoted(ready) + " >/dev/null 2>&1 & echo $!)");
+    ASSERT_TRUE(wait_for(ready));
+    const auto r = solve_in(out, "");
+    EXPECT_EQ(r.status, 1) << r.output;
+    expect_one_line_naming(r, {(out / "case.h5").string() + ": is open for writing in another"});
+    run_command("kill " + holder.output);
+  }
+  {
+    const auto out = fresh();
+    fs::remove(out / "case.h5");
+    fs::create_directory(out / "case.h5");
+    const auto r = solve_in(out, "");
+    EXPECT_EQ(r.status, 1) << r.output;
+    expect_one_line_naming(r, {(out / "case.h5").string() + ": is a folder, not an HDF5 file"});
+  }
+  {
+    const auto out = fresh();
+    ASSERT_EQ(run_command("mkfifo " + quoted(out / "checkpoint.h5")).status, 0);
+    const auto r = solve_in(out, "--restart");
+    EXPECT_EQ(r.status, 1) << r.output;
+    expect_one_line_naming(r, {(out / "checkpoint.h5").string() + ": is not a regular file"});
+  }
+  {
+    // A file in place of the snapshots' folder: a raw filesystem error (exit 2) at the first
+    // snapshot of a restart, and "no snapshots yet" with exit 0 from the postprocess.
+    const auto out = fresh();
+    dir.write(fs::relative(out / "snapshots", dir.path()).string(), "not a folder\n");
+    const auto before = contents(out);
+    for (const auto& r : {solve_in(out, "--restart"), solve_in(out, ""),
+                          run_command(post_bin + " " + quoted(out) + " --no-plots")}) {
+      EXPECT_EQ(r.status, 1) << r.output;
+      expect_one_line_naming(r, {(out / "snapshots").string() + ": is not a folder"});
+    }
+    expect_same_contents(before, contents(out));
+  }
+  {
+    // A NaN position stopped the run in the neighbour search, naming no file; kind 7 passed.
+    auto out = fresh();
+    ASSERT_EQ(h5py(out / "case.h5", "h[\"particles/xi\"][5] = float(\"nan\")").status, 0);
+    auto r = solve_in(out, "");
+    EXPECT_EQ(r.status, 1) << r.output;
+    expect_one_line_naming(r, {(out / "case.h5").string() + ": /particles/xi[5] (particle id 5)"
+                                                            " is not finite"});
+    EXPECT_FALSE(fs::exists(run_file_path(out)));
+    out = fresh();
+    ASSERT_EQ(h5py(out / "case.h5", "h[\"particles/kind\"][3] = 7").status, 0);
+    r = solve_in(out, "");
+    EXPECT_EQ(r.status, 1) << r.output;
+    expect_one_line_naming(r, {(out / "case.h5").string() + ": /particles/kind[3]", "is 7"});
+  }
+}
+
 // ---- 4. bad command lines ----------------------------------------------------------------------
 
 struct BadCommandLine {

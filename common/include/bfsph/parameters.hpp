@@ -185,8 +185,11 @@ class ParameterTable {
           if (p.is_relative()) p = ctx.base_dir / p;
           p = p.lexically_normal();
           if (ctx.check_paths && !std::filesystem::is_regular_file(p))
-            throw InputError(where(ctx, *v) + ctx.key_prefix + key + " = \"" + text +
-                             "\": no such file (" + p.string() + ")");
+            throw InputError(where(ctx, *v) + ctx.key_prefix + key + " = \"" + text + "\": " +
+                             (std::filesystem::exists(p)
+                                  ? "is not a regular file (a folder, FIFO or device)"
+                                  : "no such file") +
+                             " (" + p.string() + ")");
           s.*field = p;
         },
         [=](const S& s) { return quote_toml((s.*field).string()); });

@@ -20,6 +20,7 @@ void write_case_file(const std::filesystem::path& path, const CaseData& data) {
 void write_case_file_direct(const std::filesystem::path& path, const CaseData& data) {
   {
     auto file = H5File::create(path);
+    file.checksum_datasets();
     file.set_attribute("/", "format", std::string(case_file_format));
     file.set_attribute("/", "version", case_file_version);
     file.set_attribute("/", "dx", data.dx);

@@ -73,7 +73,8 @@ H5File H5File::open_read(const std::filesystem::path& path) {
   return H5File(id, path);
 }
 
-H5File::H5File(H5File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) {
+H5File::H5File(H5File&& other) noexcept
+    : id_(other.id_), path_(std::move(other.path_)), checksums_(other.checksums_) {
   other.id_ = -1;
 }
 
@@ -96,12 +97,16 @@ void H5File::write_raw(const std::string& name, hid_t mem_type, hid_t file_type,
   hsize_t dims[1] = {n};
   Handle space{H5Screate_simple(1, dims, nullptr), H5Sclose};
   Handle dcpl{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
-  if (compress && n > 0) {
+  if ((compress || checksums_) && n > 0) {
     hsize_t chunk[1] = {std::min<hsize_t>(n, 65536)};
     H5Pset_chunk(dcpl.id, 1, chunk);
+  }
+  if (compress && n > 0) {
     H5Pset_shuffle(dcpl.id);
     H5Pset_deflate(dcpl.id, 4);
   }
+  // Last, so that the checksum covers the bytes as stored.
+  if (checksums_ && n > 0) H5Pset_fletcher32(dcpl.id);
   Handle set{H5Dcreate2(id_, name.c_str(), file_type, space.id, lcpl.id, dcpl.id, H5P_DEFAULT),
              H5Dclose};
   if (set.id < 0) throw RunError(path_.string() + ": cannot create dataset " + name);
@@ -195,8 +200,19 @@ std::vector<T> H5File::read_raw(const std::string& name, hid_t mem_type) const {
   hsize_t dims[1] = {0};
   H5Sget_simple_extent_dims(space.id, dims, nullptr);
   std::vector<T> out(dims[0]);
-  if (dims[0] > 0 && H5Dread(set.id, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    throw InputError(path_.string() + ": cannot read dataset " + name + " (corrupted?)");
+  if (dims[0] > 0 && H5Dread(set.id, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) {
+    Handle dcpl{H5Dget_create_plist(set.id), H5Pclose};
+    unsigned flags = 0;
+    std::size_t n_values = 0;
+    char filter_name[16];
+    const bool checked =
+        dcpl.id >= 0 &&
+        H5Pget_filter_by_id2(dcpl.id, H5Z_FILTER_FLETCHER32, &flags, &n_values, nullptr,
+                             sizeof filter_name, filter_name, nullptr) >= 0;
+    throw InputError(
+        path_.string() + ": cannot read dataset " + name +
+        (checked ? " (corrupted: its checksum does not match the data)" : " (corrupted?)"));
+  }
   return out;
 }
 

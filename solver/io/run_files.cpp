@@ -337,6 +337,7 @@ void write_snapshot(const fs::path& out_dir, const SolverState& state, const Cub
   fs::create_directories(snapshot_dir(out_dir));
   write_atomically(snapshot_path(out_dir, state.output_index), [&](const fs::path& tmp) {
     auto file = H5File::create(tmp);
+    file.checksum_datasets();
     file.set_attribute("/", "format", std::string(snapshot_format));
     file.set_attribute("/", "version", snapshot_version);
     file.set_attribute("/", "time", state.time);
@@ -417,6 +418,7 @@ void write_checkpoint(const fs::path& out_dir, const SolverState& state, const S
   fs::create_directories(out_dir);
   write_atomically(checkpoint_path(out_dir), [&](const fs::path& tmp) {
     auto file = H5File::create(tmp);
+    file.checksum_datasets();
     file.set_attribute("/", "format", std::string(checkpoint_format));
     file.set_attribute("/", "version", checkpoint_version);
     file.set_attribute("/", "time", state.time);

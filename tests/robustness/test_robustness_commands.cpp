@@ -651,6 +651,54 @@ TEST(Messages, NameTheRealCauseOfAnUnreadableInput) {
   }
 }
 
+// ---- 3e. checksums
+// ---------------------------------------------------------------------------------
+
+// Flips bit `bit` of element `index` of a 1-D float64 dataset in the file's bytes, below HDF5.
+void flip_bit(const fs::path& file, const std::string& dataset, int index, int bit) {
+  const auto r = run_command(
+      "/usr/bin/python3 -c 'import sys, h5py\n"
+      "with h5py.File(sys.argv[1], \"r\") as h:\n"
+      "    d = h[sys.argv[2]]\n"
+      "    assert d.chunks is not None and d.compression is None, \"not a plain chunked set\"\n"
+      "    at = d.id.get_chunk_info(0).byte_offset + 8 * int(sys.argv[3]) + int(sys.argv[4]) // 8\n"
+      "with open(sys.argv[1], \"r+b\") as f:\n"
+      "    f.seek(at); b = f.read(1); f.seek(at)\n"
+      "    f.write(bytes([b[0] ^ (1 << (int(sys.argv[4]) % 8))]))' " +
+      quoted(file) + " " + dataset + " " + std::to_string(index) + " " + std::to_string(bit));
+  ASSERT_EQ(r.status, 0) << r.output;
+}
+
+TEST(Checksums, AFlippedBitInACheckpointOrSnapshotIsNamed) {
+  // One mantissa bit of a fluid particle's zeta went unnoticed (the restart completed 2.4e-4 m
+  // off), an exponent bit read as a blow-up at step 0.
+  testing::TempDir dir;
+  const auto base = dir.path() / "base";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(base));
+  for (const int bit : {3, 60}) {  // a low mantissa bit, an exponent bit
+    SCOPED_TRACE("bit " + std::to_string(bit));
+    const auto out = dir.path() / ("out" + std::to_string(bit));
+    fs::copy(base, out, fs::copy_options::recursive);
+    ASSERT_NO_FATAL_FAILURE(flip_bit(checkpoint_path(out), "/particles/zeta", 100, bit));
+    const auto before = contents(out);
+    const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+    EXPECT_EQ(r.status, 1) << r.output;
+    expect_one_line_naming(
+        r, {checkpoint_path(out).string() + ": cannot read dataset /particles/zeta (corrupted: its "
+                                            "checksum does not match the data)"});
+    expect_same_contents(before, contents(out));
+  }
+  const auto out = dir.path() / "snap";
+  fs::copy(base, out, fs::copy_options::recursive);
+  ASSERT_NO_FATAL_FAILURE(flip_bit(snapshot_path(out, 1), "/id", 7, 2));
+  const auto r = run_command(post_bin + " " + quoted(out) + " --no-plots");
+  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(snapshot_path(out, 1).string() +
+                          ": cannot read dataset /id (corrupted: its checksum"),
+            std::string::npos)
+      << r.output;
+}
+
 // ---- 4. bad command lines ----------------------------------------------------------------------
 
 struct BadCommandLine {

@@ -42,6 +42,10 @@ class H5File {
   std::int64_t attribute_int(const std::string& object, const std::string& key) const;
   std::string attribute_text(const std::string& object, const std::string& key) const;
 
+  // Every dataset written after this call carries HDF5's Fletcher32 checksum (chunked storage):
+  // a flipped bit then fails the read, named, instead of entering a run. Readers need nothing.
+  void checksum_datasets() { checksums_ = true; }
+
   // Flushes and closes; errors (e.g. a full disk) throw here rather than in the destructor.
   void close();
   const std::filesystem::path& path() const { return path_; }
@@ -54,6 +58,7 @@ class H5File {
   std::vector<T> read_raw(const std::string& name, hid_t mem_type) const;
   hid_t id_ = -1;
   std::filesystem::path path_;
+  bool checksums_ = false;
 };
 
 // Checks `format` and `version` root attributes; throws InputError naming the file otherwise.

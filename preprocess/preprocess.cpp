@@ -368,6 +368,9 @@ std::string write_outputs(const PreprocessResult& r, const std::filesystem::path
   // A solver (or another preprocessor) at work in OUT keeps it: replacing its case under it
   // would mix two cases in one run.
   const auto lock = FolderLock::acquire(out_dir, "preprocessed");
+  // A preprocessor killed while writing left its temporaries (each a full-size case.h5 or
+  // table); under the lock no other one is writing, so every one of them is a dead writer's.
+  remove_temporaries(out_dir, is_preprocess_output, true);
   const auto note = settle_previous_run(out_dir, r.data);
   StagedOutputs out;
   out.add(out_dir / "case.h5",

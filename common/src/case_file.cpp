@@ -129,6 +129,11 @@ std::string physics_text(const std::string& resolved) {
 
 }  // namespace
 
+bool is_preprocess_output(std::string_view name) {
+  return name == "case.h5" || name == "case.resolved.toml" || name == "bottom.csv" ||
+         name == "initial.vtu";
+}
+
 std::string run_identity(const CaseData& data) {
   Fnv h;
   h.text(physics_text(data.resolved_toml));

@@ -59,8 +59,12 @@ bool is_snapshot_name(std::string_view name) {
 std::size_t remove_stale_temporaries(const fs::path& out_dir) {
   // Only one solver writes a run folder (it holds the folder lock, bfsph/folder_lock.hpp): any
   // temporary of its files is a killed run's.
+  // The preprocessor's too: it cannot be writing while the solver holds the lock.
   return remove_temporaries(
-             out_dir, [](std::string_view t) { return t == "run.h5" || t == "checkpoint.h5"; },
+             out_dir,
+             [](std::string_view t) {
+               return t == "run.h5" || t == "checkpoint.h5" || is_preprocess_output(t);
+             },
              true) +
          remove_temporaries(snapshot_dir(out_dir), is_snapshot_name, true);
 }

@@ -31,9 +31,10 @@ std::filesystem::path snapshot_path(const std::filesystem::path& out_dir, std::i
 
 // A run killed while writing (SIGKILL, power loss) leaves that file's temporary behind (see
 // bfsph/atomic_file.hpp); a checkpoint's is full size. Removes every temporary of a solver output
-// (.run.h5.tmp<pid>, .checkpoint.h5.tmp<pid>, snapshots/.snap_<digits>.h5.tmp<pid>) and returns how
-// many. Only the solver's own names: a bfsph-postprocess writing into the same folder meanwhile
-// keeps its temporaries.
+// (.run.h5.tmp<pid>, .checkpoint.h5.tmp<pid>, snapshots/.snap_<digits>.h5.tmp<pid>) and of a
+// killed preprocessor (.case.h5.tmp<pid>, ...; see is_preprocess_output) and returns how many.
+// Only those names: a bfsph-postprocess writing into the same folder meanwhile keeps its
+// temporaries.
 std::size_t remove_stale_temporaries(const std::filesystem::path& out_dir);
 
 // ---- run.h5 -------------------------------------------------------------------------------------

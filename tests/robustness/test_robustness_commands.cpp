@@ -699,6 +699,28 @@ TEST(Checksums, AFlippedBitInACheckpointOrSnapshotIsNamed) {
       << r.output;
 }
 
+TEST(KilledPreprocess, ItsTemporariesAreSweptByTheNextPreprocessOrSolve) {
+  // 26 full-size temporaries piled up over 37 preprocesses killed at random; only the
+  // postprocess swept them.
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(preprocess_dam_break(out, "").status, 0);
+  const std::vector<std::string> left = {".case.h5.tmp4194301", ".bottom.csv.tmp4194302",
+                                         ".case.resolved.toml.tmp4194303", ".initial.vtu.tmp1"};
+  const auto leave = [&] {
+    for (const auto& name : left) dir.write("out/" + name, "half written\n");
+  };
+  leave();
+  dir.write("out/.notes.txt.tmp7", "not a bfsph temporary\n");
+  ASSERT_EQ(preprocess_dam_break(out, "").status, 0);
+  for (const auto& name : left) EXPECT_FALSE(fs::exists(out / name)) << name;
+  leave();
+  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --max-steps 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const auto& name : left) EXPECT_FALSE(fs::exists(out / name)) << name;
+  EXPECT_TRUE(fs::exists(out / ".notes.txt.tmp7"));
+}
+
 // ---- 4. bad command lines ----------------------------------------------------------------------
 
 struct BadCommandLine {

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bfsph/bottom_spline.hpp"
@@ -37,6 +38,10 @@ void write_case_file(const std::filesystem::path& path, const CaseData& data);
 void write_case_file_direct(const std::filesystem::path& path, const CaseData& data);
 // Throws InputError naming the file for a missing, truncated, foreign or wrong-version file.
 CaseData read_case_file(const std::filesystem::path& path);
+
+// The file names bfsph-preprocess writes into OUT: case.h5, case.resolved.toml, bottom.csv,
+// initial.vtu (for sweeping the temporaries of a killed preprocessor).
+bool is_preprocess_output(std::string_view name);
 
 // The identity of a run of this case: a hash (16 hex digits) of everything the solver's results
 // depend on but time — the resolved case text without its comments, its [time] table and the

@@ -453,21 +453,22 @@ TEST(RunFile, StaleTemporariesOfTheSolverAreRemovedAndNothingElse) {
   // What a SIGKILL during a write leaves, next to names that merely look similar.
   testing::TempDir dir;
   const auto out = dir.path();
-  for (const char* name : {".checkpoint.h5.tmp123", ".run.h5.tmp7",
+  // A preprocessor's too (.case.h5.tmp8): the solver holds the folder lock, so none is writing.
+  for (const char* name : {".checkpoint.h5.tmp123", ".run.h5.tmp7", ".case.h5.tmp8",
                            "snapshots/.snap_000003.h5.tmp99", "snapshots/.snap_000004.h5.tmp1"})
     dir.write(name, "partial");
   const std::vector<std::string> kept{"checkpoint.h5",
                                       "case.h5",
                                       ".summary.json.tmp55",  // bfsph-postprocess's
-                                      ".case.h5.tmp8",        // bfsph-preprocess's
                                       ".checkpoint.h5.tmp",   // no pid
                                       ".checkpoint.h5.tmp12x",
                                       "snapshots/snap_000003.h5",
                                       "snapshots/.snap_x.h5.tmp3",
                                       "snapshots/.notes.tmp4"};
   for (const auto& name : kept) dir.write(name, "keep");
-  EXPECT_EQ(remove_stale_temporaries(out), 4u);
+  EXPECT_EQ(remove_stale_temporaries(out), 5u);
   EXPECT_FALSE(fs::exists(out / ".checkpoint.h5.tmp123"));
+  EXPECT_FALSE(fs::exists(out / ".case.h5.tmp8"));
   EXPECT_FALSE(fs::exists(out / "snapshots/.snap_000003.h5.tmp99"));
   for (const auto& name : kept) EXPECT_TRUE(fs::exists(out / name)) << name;
   EXPECT_EQ(remove_stale_temporaries(out), 0u);

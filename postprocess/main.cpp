@@ -1,5 +1,7 @@
 // bfsph-postprocess OUT [--plot-times t1,t2,...] [--no-plots]
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
 #include <iostream>
 
 #include "bfsph/error.hpp"
@@ -14,7 +16,18 @@ int main(int argc, char** argv) {
   app.add_option("--plot-times", options.plot_times,
                  "times of the particle plots, comma-separated (nearest snapshots; default: the "
                  "case's [[plot]] times, else 4 evenly spaced)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            // "nan" was accepted (and made plots); a time is finite and not negative.
+            double t = 0;
+            const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), t);
+            if (err == std::errc() && end == text.data() + text.size() &&
+                !(std::isfinite(t) && t >= 0))
+              return "not a time (finite, at least 0): " + text;
+            return {};
+          },
+          "TIME >= 0"));
   app.add_flag("--no-plots", no_plots, "skip the gnuplot plots");
   // One line, like every other error of the command (CLI11's default adds a second).
   app.failure_message([](const CLI::App*, const CLI::Error& e) {

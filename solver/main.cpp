@@ -23,6 +23,8 @@ CLI::Validator at_least_one() {
       [](std::string& text) -> std::string {
         long long value = 0;
         const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
+        // 99999999999999999999 fits no count: it was accepted.
+        if (err == std::errc::result_out_of_range) return "too large: " + text;
         if (err != std::errc() || end != text.data() + text.size() || value >= 1) return {};
         return "must be at least 1, got " + text;
       },

@@ -355,6 +355,9 @@ std::vector<S> read_array(const toml::value& root, const ParameterTable<S>& tabl
   return out;
 }
 
+// The most snapshots a run may write; each is a file, and every output time caps the step.
+constexpr int max_snapshots = 20000;
+
 void validate(CaseConfig& c, const std::string& file) {
   auto fail = [&](const std::string& msg) { throw InputError(file + ": " + msg); };
   const auto& g = c.geometry;
@@ -372,6 +375,14 @@ void validate(CaseConfig& c, const std::string& file) {
          "; nearest spacing that does: " + format_real((g.x_max - g.x_min) / n));
   }
   if (c.time.dt_min > c.time.dt_max) fail("time.dt_min must not exceed time.dt_max");
+  if (!(c.time.dt_min <= c.time.dt_initial && c.time.dt_initial <= c.time.dt_max))
+    fail("time.dt_initial = " + format_real(c.time.dt_initial) + " must lie in [time.dt_min, " +
+         "time.dt_max] = [" + format_real(c.time.dt_min) + ", " + format_real(c.time.dt_max) + "]");
+  // 1e-6 s over 0.05 s was 50 000 snapshots (1.2 GB) and a time step capped at 1e-6 s.
+  const double snapshots = c.time.end / c.time.output_interval;
+  if (snapshots > max_snapshots)
+    fail("time.end / time.output_interval = " + std::to_string(std::llround(snapshots)) +
+         " snapshots, more than " + std::to_string(max_snapshots) + "; raise time.output_interval");
   if (c.physics.friction == "manning" && !(c.physics.manning_n > 0))
     fail("physics.friction = \"manning\" needs physics.manning_n > 0");
   if (c.physics.friction == "nikuradse" && !(c.physics.roughness_ks > 0))
@@ -514,8 +525,18 @@ void apply_override(toml::value& root, const std::string& assignment) {
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
     throw InputError(source + ": expected section.key=value");
-  const std::string section = assignment.substr(0, dot);
-  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  // Blanks around the key were taken as part of it ("unknown key particles.dx "), and a value
+  // of several lines kept its first and dropped the rest without a word.
+  const auto trim = [](std::string t) {
+    const auto first = t.find_first_not_of(" \t");
+    const auto last = t.find_last_not_of(" \t");
+    return first == std::string::npos ? std::string() : t.substr(first, last - first + 1);
+  };
+  if (assignment.find_first_of("\r\n") != std::string::npos)
+    throw InputError(source.substr(0, source.find_first_of("\r\n")) +
+                     "...: the value spans several lines; give one key per --set");
+  const std::string section = trim(assignment.substr(0, dot));
+  const std::string key = trim(assignment.substr(dot + 1, eq - dot - 1));
   require_shallow_toml(assignment.substr(eq + 1), "--set " + assignment.substr(0, eq), false);
   std::istringstream in("value = " + assignment.substr(eq + 1));
   toml::value parsed;

@@ -107,6 +107,33 @@ TEST(CaseConfig, DeepNestingIsRefusedBeforeParsing) {
   EXPECT_EQ(e.find("nested"), std::string::npos) << e;
 }
 
+TEST(CaseConfig, ValuesThatWereAcceptedWithoutAWord) {
+  const auto error_with = [](const std::vector<std::string>& overrides) -> std::string {
+    testing::TempDir dir;
+    dir.write("bed.csv", "0,0\n1,0\n");
+    try {
+      read_case(dir.write("case.toml", minimal), overrides);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto e = error_with({"time.dt_min=0.005"});
+  EXPECT_NE(e.find("time.dt_initial = 1e-04 must lie in [time.dt_min, time.dt_max] = [0.005,"),
+            std::string::npos)
+      << e;
+  e = error_with({"time.output_interval=1e-6", "time.end=0.05"});
+  EXPECT_NE(e.find("time.end / time.output_interval = 50000 snapshots, more than 20000"),
+            std::string::npos)
+      << e;
+  e = error_with({"particles.dx=0.1\n[physics]\nrho=2000"});
+  EXPECT_NE(e.find("--set particles.dx=0.1...: the value spans several lines"), std::string::npos)
+      << e;
+  // Blanks around the key are not part of it.
+  EXPECT_EQ(error_with({"particles.dx = 0.1"}), "");
+  EXPECT_EQ(error_with({" particles.dx=0.1"}), "");
+}
+
 TEST(CaseConfig, FillsDefaults) {
   testing::TempDir dir;
   dir.write("bed.csv", "0,0\n1,0\n");

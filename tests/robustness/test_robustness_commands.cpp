@@ -740,12 +740,17 @@ const BadCommandLine bad_command_lines[] = {
     // Thread creation failed in OpenMP (SIGSEGV); 4 per core is the most.
     {"solve_threads_huge", "solve", "%OUT% --threads 100000", "--threads: at most "},
     {"solve_max_steps_zero", "solve", "%OUT% --max-steps 0", "--max-steps: must be at least 1"},
+    {"solve_max_steps_huge", "solve", "%OUT% --max-steps 99999999999999999999",
+     "--max-steps: too large"},
     {"solve_unknown_option", "solve", "%OUT% --bogus", "--bogus"},
     {"solve_no_folder", "solve", "--quiet", "out is required"},
     {"solve_two_folders", "solve", "%OUT% %OUT%", "not expected"},
     {"post_file_not_folder", "postprocess", "%OUT%/notes.txt", "notes.txt: no such run folder"},
     {"post_unknown_option", "postprocess", "%OUT% --bogus", "--bogus"},
     {"post_plot_times_text", "postprocess", "%OUT% --plot-times 0.1,soon", "--plot-times"},
+    {"post_plot_times_nan", "postprocess", "%OUT% --plot-times 0.1,nan",
+     "--plot-times: not a time (finite, at least 0): nan"},
+    {"post_plot_times_negative", "postprocess", "%OUT% --plot-times -1", "--plot-times: not a"},
     {"post_no_folder", "postprocess", "--no-plots", "out is required"},
     {"post_two_folders", "postprocess", "%OUT% %OUT%", "not expected"},
 };

@@ -555,6 +555,7 @@ TEST(SolveCommand, CollapsingTimeStepIsNamed) {
   auto sets = tiny_dam_break;
   sets.push_back("time.dt_min=0.009");
   sets.push_back("time.dt_max=0.01");
+  sets.push_back("time.dt_initial=0.009");  // within [dt_min, dt_max], as the case reader requires
   const auto out = rigged_case(dir, sets, [](CaseData&) {});
   const auto r = solve(out);
   expect_failed_run(out, r, "time step collapsed");

@@ -5,8 +5,12 @@ add_library(bfsph_preprocess STATIC
   bed_smoothing.cpp
   water_regions.cpp
   seeding.cpp
-  preprocess.cpp)
+  preprocess.cpp
+  # The postprocess's reader of [[reference]] files, so that a malformed one is refused before
+  # the solve rather than after it.
+  ${PROJECT_SOURCE_DIR}/postprocess/reference_data.cpp)
 target_include_directories(bfsph_preprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bfsph_preprocess PRIVATE ${PROJECT_SOURCE_DIR}/postprocess)
 target_include_directories(bfsph_preprocess SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(bfsph_preprocess PUBLIC bfsph_common bfsph_vtk
   PRIVATE CGAL::CGAL ${GMSH_LIBRARY})

@@ -15,6 +15,7 @@
 #include "bfsph/error.hpp"
 #include "bfsph/folder_lock.hpp"
 #include "bfsph/vtk_particles.hpp"
+#include "reference_data.hpp"
 #include "seeding.hpp"
 #include "water_regions.hpp"
 
@@ -206,6 +207,12 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
   PreprocessResult r;
   r.config = read_case(case_file, overrides);
   const CaseConfig& c = r.config;
+  // Read as the postprocess will: a malformed file (no rows, NaN, wrong columns) was found only
+  // after the solve, which may take hours.
+  for (const auto& ref : c.references) {
+    if (ref.quantity == "gauge_depth") post::read_reference_csv(ref.file, "t_s", "depth_m");
+    if (ref.quantity == "front_position") post::read_reference_csv(ref.file, "T", "Z");
+  }
   const double dx = c.particles.dx;
   const double cad_spacing =
       c.geometry.cad_sample_spacing > 0 ? c.geometry.cad_sample_spacing : dx / 8;

@@ -122,6 +122,13 @@ const BadInput bad_inputs[] = {
      "bed.csv:3: the bed point x = 1e-310 lies 1e-310 m from the previous one, closer than 1e-9"},
     {"smallest_spacing", "bed.csv", "x,z\n0,0\n4.9e-324,0\n1,0\n", good_case,
      "bed.csv:3: the bed point x = 4.94066e-324 lies"},
+    // A malformed reference file was found by the postprocess only, after the solve.
+    {"malformed_reference", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n[[gauge]]\nname = "
+     "\"G1\"\nx = 0.5\n[[reference]]\nquantity = \"gauge_depth\"\ngauge = \"G1\"\nfile = "
+     "\"bed.csv\"\n",
+     "bed.csv:1: expected the header \"t_s,depth_m\""},
     // Water above the side walls was held by nothing but the position clamp, and above a lid it
     // was dropped without a word.
     {"water_above_the_walls", "bed.csv", "0,0\n1,0\n",

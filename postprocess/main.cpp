@@ -33,7 +33,13 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "error: " + std::string(e.what()) + " (see --help)\n";
   });
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0. Every command-line error exits 2, whatever its kind (CLI11's
+    // own codes were 104 to 106 by kind): 1 is bad input, 2 a usage error, 3 a failed run.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   options.out = out_dir;
   options.plots = !no_plots;
   try {

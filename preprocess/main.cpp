@@ -51,7 +51,13 @@ int main(int argc, char** argv) {
                  "print a bed file's x_min, x_max, z_min, z_max and point count, then exit");
   app.add_option("--bed-group", bed_group, "with --print-bed-extent: the CAD physical group")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0. Every command-line error exits 2, whatever its kind (CLI11's
+    // own codes were 104 to 106 by kind): 1 is bad input, 2 a usage error, 3 a failed run.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   if (!extent_file.empty()) {
     try {
       return print_bed_extent(extent_file, bed_group);

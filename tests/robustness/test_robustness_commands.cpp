@@ -782,5 +782,22 @@ TEST_P(BadCommandLineCase, FailsWithOneClearMessageAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(Commands, BadCommandLineCase, ::testing::ValuesIn(bad_command_lines),
                          [](const auto& info) { return std::string(info.param.name); });
 
+TEST(BadCommandLine, EveryUsageErrorExitsWithTwo) {
+  // The same class of error exited 1, 2, 104 (a conversion) or 105 (a validation).
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  fs::create_directories(out);
+  const std::string o = " " + quoted(out);
+  for (const auto& command :
+       {solve_bin + o + " --threads 0", solve_bin + o + " --threads many",
+        solve_bin + o + " --bogus", solve_bin + " --quiet", solve_bin + o + o,
+        solve_bin + o + " --max-steps 99999999999999999999", post_bin + o + " --plot-times nan",
+        post_bin + o + " --plot-times soon", post_bin + " --no-plots",
+        std::string(BFSPH_PREPROCESS) + " --bogus", std::string(BFSPH_PREPROCESS) + " case.toml"}) {
+    const auto r = run_command(command);
+    EXPECT_EQ(r.status, 2) << command << "\n" << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace bfsph::solver

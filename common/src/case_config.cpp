@@ -563,7 +563,14 @@ CaseConfig parse_case_text(const std::string& text, const std::string& name,
   try {
     root = toml::parse(in, name);
   } catch (const toml::exception& e) {
-    throw InputError(name + ": TOML syntax error: " + std::string(e.what()));
+    // toml11's message spans several lines (a source excerpt with a caret): one line here, the
+    // file and line first, as every other message.
+    std::string what = e.what();
+    what = what.substr(0, what.find('\n'));
+    if (what.rfind("[error] ", 0) == 0) what.erase(0, 8);
+    const auto line = e.location().line();
+    throw InputError(name + (line > 0 ? ":" + std::to_string(line) : std::string()) +
+                     ": TOML syntax error: " + what);
   }
   for (const auto& o : overrides) apply_override(root, o);
   return parse_root(root, name, base_dir, check_paths);

@@ -230,6 +230,7 @@ TEST(CaseConfig, MissingBedFileIsNamed) {
 TEST(CaseConfig, SyntaxErrorIsReported) {
   const auto msg = error_of("[geometry\nbottom = 1\n");
   EXPECT_NE(msg.find("TOML syntax error"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;  // one line, as every message
 }
 
 TEST(CaseConfig, ReferenceMustNameADeclaredGauge) {

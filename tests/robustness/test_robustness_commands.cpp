@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -20,7 +21,9 @@
 #include <thread>
 #include <vector>
 
+#include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
+#include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
 #include "io/run_files.hpp"
 #include "run_command.hpp"
@@ -719,6 +722,69 @@ TEST(KilledPreprocess, ItsTemporariesAreSweptByTheNextPreprocessOrSolve) {
   ASSERT_EQ(r.status, 0) << r.output;
   for (const auto& name : left) EXPECT_FALSE(fs::exists(out / name)) << name;
   EXPECT_TRUE(fs::exists(out / ".notes.txt.tmp7"));
+}
+
+// ---- 3f. structure-aware mutants of every bfsph file ------------------------------------------
+
+// Valid HDF5 files with datasets and attributes of the wrong shape, type, length or kind
+// (tests/robustness/h5_mutants.py): every reader must accept them or throw an InputError naming
+// the file, never crash, hang or throw anything else.
+TEST(Mutants, EveryReaderRefusesAWrongShapeTypeOrStringInOneMessage) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto script =
+      fs::path(BFSPH_GEOMETRIES).parent_path() / "tests" / "robustness" / "h5_mutants.py";
+  struct Target {
+    fs::path base;
+    std::function<void(const fs::path&)> read;
+  };
+  const std::vector<Target> targets = {
+      {out / "case.h5",
+       [](const fs::path& p) {
+         const auto data = read_case_file(p);
+         parse_case_text(data.resolved_toml, p.string() + ":/case", p.parent_path(), false);
+         run_identity(data);
+       }},
+      {checkpoint_path(out),
+       [](const fs::path& p) {
+         read_checkpoint(p);
+         read_checkpoint_log(p);
+         read_run_identity(p, checkpoint_format, checkpoint_version);
+       }},
+      {snapshot_path(out, 1), [](const fs::path& p) { read_snapshot(p); }},
+      {run_file_path(out),
+       [](const fs::path& p) {
+         const auto folder = p.parent_path() / ("run_" + p.stem().string());
+         fs::create_directories(folder);
+         fs::copy_file(p, run_file_path(folder), fs::copy_options::overwrite_existing);
+         check_run_file(folder);
+       }},
+  };
+  int seed = 1;
+  for (const auto& target : targets) {
+    const auto mutants = dir.path() / ("mutants_" + std::to_string(seed));
+    fs::create_directories(mutants);
+    const auto made = run_command("/usr/bin/python3 " + quoted(script) + " " + quoted(target.base) +
+                                  " " + quoted(mutants) + " 40 " + std::to_string(seed++));
+    ASSERT_EQ(made.status, 0) << made.output;
+    std::istringstream lines(made.output);
+    for (std::string line; std::getline(lines, line);) {
+      const auto tab = line.find('\t');
+      const fs::path mutant = line.substr(0, tab);
+      SCOPED_TRACE(mutant.filename().string() + " of " + target.base.filename().string() + ": " +
+                   line.substr(tab + 1));
+      try {
+        target.read(mutant);
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(mutant.stem().string()), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "not an InputError: " << e.what();
+      }
+    }
+  }
 }
 
 // ---- 4. bad command lines ----------------------------------------------------------------------

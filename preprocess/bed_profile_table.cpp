@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "bed_profile.hpp"
 #include "bfsph/error.hpp"
@@ -53,18 +55,30 @@ BedProfile parse_profile_table(std::istream& in, const std::string& name) {
   while (std::getline(in, line)) {
     ++number;
     const std::string where = name + ":" + std::to_string(number);
+    // A spreadsheet's "CSV UTF-8" begins with a byte-order mark: left in place, it made the first
+    // line unparsable, and a first line of numbers was then dropped as if it were the header.
+    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     auto fields = split_fields(line);
     if (fields.empty()) continue;
     double x = 0, z = 0;
-    const bool ok = fields.size() >= 2 && parse_number(fields[0], x) && parse_number(fields[1], z);
+    const bool ok = fields.size() == 2 && parse_number(fields[0], x) && parse_number(fields[1], z);
     if (!ok) {
-      double dummy;
-      if (header_allowed && !parse_number(fields[0], dummy)) {
-        header_allowed = false;  // a header line: names, not numbers
+      // The header: the first line, and names only (a line holding a number is data).
+      const bool names_only = std::none_of(fields.begin(), fields.end(), [](const auto& f) {
+        double dummy;
+        return parse_number(f, dummy);
+      });
+      if (header_allowed && names_only) {
+        header_allowed = false;
         continue;
       }
-      throw InputError(where + ": expected two numbers \"x, z\" (metres), got \"" + line + "\"");
+      // Fields past the second were ignored: "0,0;0,3" (decimal commas) read as a flat bed.
+      throw InputError(where + ": expected two numbers \"x, z\" (metres), got \"" + line + "\"" +
+                       (fields.size() > 2 ? " (" + std::to_string(fields.size()) +
+                                                " fields; decimal commas are not read: write "
+                                                "0.5, not 0,5)"
+                                          : ""));
     }
     header_allowed = false;
     if (!std::isfinite(x) || !std::isfinite(z))
@@ -80,7 +94,18 @@ BedProfile parse_profile_table(std::istream& in, const std::string& name) {
 }
 
 void require_function_of_x(const BedProfile& p) {
+  // Points closer than this are one point: 1e-310 apart (a sub-normal spacing) made the spline
+  // non-finite, which CGAL then met as a floating-point exception (SIGFPE).
+  const double length = p.x.empty() ? 0 : p.x.back() - p.x.front();
+  const double min_spacing = 1e-9 * std::max(std::abs(length), 1e-300);
   for (std::size_t k = 1; k < p.x.size(); ++k) {
+    if (p.x[k] > p.x[k - 1] && !(p.x[k] - p.x[k - 1] >= min_spacing)) {
+      std::ostringstream os;
+      os << p.origin[k] << ": the bed point x = " << p.x[k] << " lies " << p.x[k] - p.x[k - 1]
+         << " m from the previous one, closer than 1e-9 of the bed's length (" << length
+         << " m); merge the two points";
+      throw InputError(os.str());
+    }
     if (p.x[k] > p.x[k - 1]) continue;
     const char* what = p.x[k] == p.x[k - 1] ? "a vertical segment" : "an overhang";
     throw InputError(p.origin[k] + ": the bed is not a function of x (" + what + "): point (" +
@@ -101,8 +126,11 @@ BedProfile read_bed_profile(const std::filesystem::path& file, const std::string
                             double sample_spacing) {
   auto ext = file.extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (!std::filesystem::is_regular_file(file))
-    throw InputError(file.string() + ": no such bed file");
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) throw InputError(file.string() + ": no such bed file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(file.string() + ": is not a regular file (a folder, FIFO or device)");
   BedProfile profile;
   if (ext == ".csv" || ext == ".txt" || ext == ".dat" || ext == ".xy" || ext == ".xyz")
     profile = read_profile_table(file);

@@ -8,6 +8,7 @@
 #include "bed_profile.hpp"
 #include "bfsph/case_config.hpp"
 #include "bfsph/error.hpp"
+#include "bfsph/folder_lock.hpp"
 #include "preprocess.hpp"
 
 namespace {
@@ -50,7 +51,13 @@ int main(int argc, char** argv) {
                  "print a bed file's x_min, x_max, z_min, z_max and point count, then exit");
   app.add_option("--bed-group", bed_group, "with --print-bed-extent: the CAD physical group")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0. Every command-line error exits 2, whatever its kind (CLI11's
+    // own codes were 104 to 106 by kind): 1 is bad input, 2 a usage error, 3 a failed run.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   if (!extent_file.empty()) {
     try {
       return print_bed_extent(extent_file, bed_group);
@@ -68,10 +75,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // Refused at once rather than after the seeding; write_outputs takes the lock itself.
+    bfsph::FolderLock::require_free(out_dir);
     const auto result = bfsph::preprocess(case_file, overrides);
     for (const auto& w : result.bed.warnings) std::cerr << "warning: " << w << "\n";
-    bfsph::write_outputs(result, out_dir);
+    const auto note = bfsph::write_outputs(result, out_dir);
     bfsph::print_report(result, std::cout);
+    if (!note.empty()) std::cout << note << "\n";
     std::cout << "  wrote " << out_dir
               << "/{case.h5, case.resolved.toml, bottom.csv, initial.vtu}\n";
     return 0;

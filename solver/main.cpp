@@ -1,12 +1,16 @@
 // bfsph-solve OUT [--threads N] [--restart] [--max-steps N]
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
+#include "bfsph/folder_lock.hpp"
+#include "io/run_files.hpp"
 #include "io/signals.hpp"
 #include "solver.hpp"
 
@@ -19,10 +23,31 @@ CLI::Validator at_least_one() {
       [](std::string& text) -> std::string {
         long long value = 0;
         const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
+        // 99999999999999999999 fits no count: it was accepted.
+        if (err == std::errc::result_out_of_range) return "too large: " + text;
         if (err != std::errc() || end != text.data() + text.size() || value >= 1) return {};
         return "must be at least 1, got " + text;
       },
       "INT >= 1");
+}
+
+// --threads 100000 crashed in OpenMP (thread creation failed) and 30000 on 2 cores ran 10^4
+// times slower without a word: at most 4 threads per core.
+unsigned max_threads() {
+  return 4 * std::max(1u, std::thread::hardware_concurrency());
+}
+
+CLI::Validator thread_count() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        long long value = 0;
+        const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (err != std::errc() || end != text.data() + text.size() || value <= max_threads())
+          return {};
+        return "at most " + std::to_string(max_threads()) + " (4 per core of this machine's " +
+               std::to_string(max_threads() / 4) + "), got " + text;
+      },
+      "INT <= 4 per core");
 }
 
 }  // namespace
@@ -33,7 +58,8 @@ int main(int argc, char** argv) {
   std::string out_dir;
   app.add_option("out", out_dir, "folder written by bfsph-preprocess (holds case.h5)")->required();
   app.add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
-      ->check(at_least_one());
+      ->check(at_least_one())
+      ->check(thread_count());
   app.add_flag("--restart", options.restart, "continue from OUT/checkpoint.h5");
   app.add_option("--max-steps", options.max_steps,
                  "stop after this many steps, writing a checkpoint (for chunked runs and tests)")
@@ -43,7 +69,13 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "error: " + std::string(e.what()) + " (see --help)\n";
   });
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0. Every command-line error exits 2, whatever its kind (CLI11's
+    // own codes were 104 to 106 by kind): 1 is bad input, 2 a usage error, 3 a failed run.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   options.out_dir = out_dir;
   try {
     if (!std::filesystem::is_directory(options.out_dir))
@@ -51,7 +83,26 @@ int main(int argc, char** argv) {
           out_dir +
           (std::filesystem::exists(options.out_dir) ? ": not a folder" : ": no such folder") +
           " (bfsph-preprocess CASE -o OUT writes it)");
+    // Before anything in OUT is read or written: a second solver would remove the first one's
+    // temporaries and interleave its outputs with them.
+    const auto lock = bfsph::FolderLock::acquire(options.out_dir, "solved");
+    bfsph::solver::require_snapshot_folder(options.out_dir);
     auto data = bfsph::read_case_file(options.out_dir / "case.h5");
+    if (options.restart) {
+      // Checked before anything is written (solve.log included): a checkpoint or run.h5 of
+      // another case (case.h5 preprocessed again with another g, rho, dx...) would continue
+      // under the new physics. Only [time] may change between the parts of a run.
+      namespace io = bfsph::solver;
+      const auto identity = bfsph::run_identity(data);
+      const auto case_file = options.out_dir / "case.h5";
+      const auto checkpoint = io::checkpoint_path(options.out_dir);
+      io::require_same_run(
+          checkpoint,
+          io::read_run_identity(checkpoint, io::checkpoint_format, io::checkpoint_version),
+          case_file, identity);
+      const auto run_file = io::run_file_path(options.out_dir);
+      io::require_same_run(run_file, io::check_run_file(options.out_dir), case_file, identity);
+    }
     const auto config = bfsph::parse_case_text(data.resolved_toml, out_dir + "/case.h5:/case",
                                                options.out_dir, false);
     bfsph::solver::Solver solver(config, std::move(data), options);

@@ -41,6 +41,15 @@ operators::Kernel kernel_of(const CaseConfig& c) {
   return operators::Kernel::from_spacing(c.particles.dx, kind, c.particles.h_over_dx);
 }
 
+// The next output time after `time`: the next multiple of the interval, the end at the latest,
+// and past the end (end + 1) once it is reached. Output times are multiples of the interval, so
+// restarts and reruns sample the same instants.
+double next_output_after(double time, const TimeConfig& t) {
+  const double next =
+      std::min(t.end, t.output_interval * std::floor(time / t.output_interval + 1 + 1e-9));
+  return next <= time ? t.end + 1 : next;
+}
+
 // values[k] belongs to the particle with id from_id[k]; the same values for the ids to_id.
 std::vector<double> in_state_order(std::span<const std::int64_t> from_id,
                                    std::span<const std::int64_t> to_id,
@@ -99,15 +108,28 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
   predicted_surface_level_ = c.free_surface.level == "predicted";
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
 
+  const auto identity = run_identity(case_data_);
   if (options_.restart) {
     state_ = read_checkpoint(checkpoint_path(options_.out_dir));
     step_log_ = read_checkpoint_log(checkpoint_path(options_.out_dir));
     check_run_file(options_.out_dir);
+    // Under the [time] of case.h5 as it is now, not only as the checkpoint's run had it: a run
+    // that completed holds end + 1 there, and continued to a later time.end it wrote no snapshot
+    // and stepped past the new end unclipped. The stored time stays when it comes first (an
+    // unchanged [time]: the run continues bit for bit).
+    const double next_output = next_output_after(state_.time, c.time);
+    if (!(state_.next_output_time > state_.time) || state_.next_output_time > next_output)
+      state_.next_output_time = next_output;
+    // main() matched both files' run identities with case.h5's first; checked here too for a
+    // Solver built without it.
+    require_same_run(checkpoint_path(options_.out_dir), state_.run_identity,
+                     options_.out_dir / "case.h5", identity);
     if (state_.particles.size() != case_data_.particles.size())
       throw InputError(checkpoint_path(options_.out_dir).string() +
                        ": holds a different particle set than case.h5");
   } else {
     state_.particles = case_data_.particles;
+    state_.run_identity = identity;
     state_.free_surface.assign(state_.particles.size(), 0);
     state_.dt = c.time.dt_initial;
     state_.accel_x.assign(state_.particles.size(), 0.0);
@@ -202,6 +224,9 @@ RunOutcome Solver::time_loop() {
     log_.line("removed " + std::to_string(stale) +
               " temporary file(s) left by a run killed while writing");
   if (!options_.restart) {
+    if (const auto old = clear_previous_run(options_.out_dir))
+      log_.line("removed " + std::to_string(old) +
+                " file(s) of an earlier run (snapshots, checkpoint)");
     write_run_file(options_.out_dir, case_data_, case_data_.resolved_toml, omp_get_max_threads());
     write_snapshot_if_due();
   }
@@ -625,11 +650,7 @@ void Solver::write_snapshot_if_due() {
   if (state_.step > 0)
     log_.line("t = " + std::to_string(state_.time) + " s: " + conservation_line());
   ++state_.output_index;
-  // Output times are multiples of the interval, so restarts and reruns sample the same instants.
-  const double interval = config_.time.output_interval;
-  state_.next_output_time =
-      std::min(config_.time.end, interval * std::floor(state_.time / interval + 1 + 1e-9));
-  if (state_.next_output_time <= state_.time) state_.next_output_time = config_.time.end + 1;
+  state_.next_output_time = next_output_after(state_.time, config_.time);
 }
 
 void Solver::remember_restart_point() {

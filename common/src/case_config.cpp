@@ -1,5 +1,6 @@
 #include "bfsph/case_config.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,12 +18,22 @@ std::string format_real(double value) {
 std::string quote_toml(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
       out += "\\n";
-      continue;
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      // Every other control character as \uXXXX: raw, it is not valid TOML in a basic string.
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04X", u);
+      out += escaped;
+    } else {
+      out += c;
     }
-    out += c;
   }
   return out + "\"";
 }
@@ -87,7 +98,10 @@ const ParameterTable<ParticlesConfig>& particles_table() {
                    "dx * L/round(L/dx)); false: the plain lattice, V = dx^2, surface staircased")
           .integer("reorder_interval", &ParticlesConfig::reorder_interval, 0, 0, 1000000,
                    "steps between reorderings of the fluid particles in memory by cell, so that "
-                   "neighbours stay close in memory as the flow mixes them; 0 = never");
+                   "neighbours stay close in memory as the flow mixes them; 0 = never")
+          .integer("max_count", &ParticlesConfig::max_count, 50000000, 1, 2000000000,
+                   "the preprocessor refuses a case whose estimated particle count (water area "
+                   "/ dx^2 plus the bed's wall layers) exceeds this, before seeding");
   return t;
 }
 
@@ -289,7 +303,8 @@ const ParameterTable<FluidRegionConfig>& fluid_table() {
 const ParameterTable<GaugeConfig>& gauge_table() {
   static const auto t =
       ParameterTable<GaugeConfig>("gauge", "a water-depth gauge (repeatable)")
-          .text("name", &GaugeConfig::name, std::nullopt, "gauge name, used in column names")
+          .name_text("name", &GaugeConfig::name,
+                     "gauge name, used in column and file names ([A-Za-z0-9_.-]+)")
           .real("x", &GaugeConfig::x, std::nullopt, -1e6, 1e6, "gauge position [m]");
   return t;
 }
@@ -345,6 +360,9 @@ std::vector<S> read_array(const toml::value& root, const ParameterTable<S>& tabl
   return out;
 }
 
+// The most snapshots a run may write; each is a file, and every output time caps the step.
+constexpr int max_snapshots = 20000;
+
 void validate(CaseConfig& c, const std::string& file) {
   auto fail = [&](const std::string& msg) { throw InputError(file + ": " + msg); };
   const auto& g = c.geometry;
@@ -362,6 +380,14 @@ void validate(CaseConfig& c, const std::string& file) {
          "; nearest spacing that does: " + format_real((g.x_max - g.x_min) / n));
   }
   if (c.time.dt_min > c.time.dt_max) fail("time.dt_min must not exceed time.dt_max");
+  if (!(c.time.dt_min <= c.time.dt_initial && c.time.dt_initial <= c.time.dt_max))
+    fail("time.dt_initial = " + format_real(c.time.dt_initial) + " must lie in [time.dt_min, " +
+         "time.dt_max] = [" + format_real(c.time.dt_min) + ", " + format_real(c.time.dt_max) + "]");
+  // 1e-6 s over 0.05 s was 50 000 snapshots (1.2 GB) and a time step capped at 1e-6 s.
+  const double snapshots = c.time.end / c.time.output_interval;
+  if (snapshots > max_snapshots)
+    fail("time.end / time.output_interval = " + std::to_string(std::llround(snapshots)) +
+         " snapshots, more than " + std::to_string(max_snapshots) + "; raise time.output_interval");
   if (c.physics.friction == "manning" && !(c.physics.manning_n > 0))
     fail("physics.friction = \"manning\" needs physics.manning_n > 0");
   if (c.physics.friction == "nikuradse" && !(c.physics.roughness_ks > 0))
@@ -449,6 +475,54 @@ double CaseConfig::support_radius() const {
 
 namespace {
 
+// toml11 parses nested arrays and inline tables recursively: 10^4 levels overflowed the stack
+// (SIGSEGV). A case needs a few (a polygon's points are two deep), so deeper text is refused
+// before it is parsed. Brackets inside strings and comments, and table headers, do not count.
+constexpr int max_toml_nesting = 64;
+
+// `document`: a whole file, whose lines may begin with a [table] header; else one value.
+void require_shallow_toml(const std::string& text, const std::string& name, bool document) {
+  int depth = 0, line = 1;
+  bool line_start = document;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '\n') {
+      ++line;
+      line_start = document;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    const bool at_line_start = line_start;
+    line_start = false;
+    if (c == '#') {
+      while (k + 1 < text.size() && text[k + 1] != '\n') ++k;
+    } else if (c == '"' || c == '\'') {
+      const bool multi = text.compare(k, 3, std::string(3, c)) == 0;
+      const std::string close = multi ? std::string(3, c) : std::string(1, c);
+      for (k += close.size(); k < text.size(); ++k) {
+        if (text[k] == '\n') ++line;
+        if (c == '"' && text[k] == '\\') {
+          if (k + 1 < text.size() && text[k + 1] == '\n') ++line;
+          ++k;  // an escaped character
+        } else if (text.compare(k, close.size(), close) == 0) {
+          k += close.size() - 1;
+          break;
+        } else if (!multi && text[k] == '\n') {
+          break;  // unterminated: the parser names it
+        }
+      }
+    } else if (c == '[' && depth == 0 && at_line_start) {
+      while (k + 1 < text.size() && text[k + 1] != '\n' && text[k + 1] != '#') ++k;  // [header]
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_toml_nesting)
+        throw InputError(name + ":" + std::to_string(line) + ": arrays or inline tables nested " +
+                         "deeper than " + std::to_string(max_toml_nesting) + " levels");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 // "section.key=value" (value in TOML syntax) replaces or adds that key before validation.
 void apply_override(toml::value& root, const std::string& assignment) {
   const std::string source = "--set " + assignment;
@@ -456,8 +530,19 @@ void apply_override(toml::value& root, const std::string& assignment) {
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
     throw InputError(source + ": expected section.key=value");
-  const std::string section = assignment.substr(0, dot);
-  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  // Blanks around the key were taken as part of it ("unknown key particles.dx "), and a value
+  // of several lines kept its first and dropped the rest without a word.
+  const auto trim = [](std::string t) {
+    const auto first = t.find_first_not_of(" \t");
+    const auto last = t.find_last_not_of(" \t");
+    return first == std::string::npos ? std::string() : t.substr(first, last - first + 1);
+  };
+  if (assignment.find_first_of("\r\n") != std::string::npos)
+    throw InputError(source.substr(0, source.find_first_of("\r\n")) +
+                     "...: the value spans several lines; give one key per --set");
+  const std::string section = trim(assignment.substr(0, dot));
+  const std::string key = trim(assignment.substr(dot + 1, eq - dot - 1));
+  require_shallow_toml(assignment.substr(eq + 1), "--set " + assignment.substr(0, eq), false);
   std::istringstream in("value = " + assignment.substr(eq + 1));
   toml::value parsed;
   try {
@@ -477,21 +562,34 @@ void apply_override(toml::value& root, const std::string& assignment) {
 CaseConfig parse_case_text(const std::string& text, const std::string& name,
                            const std::filesystem::path& base_dir, bool check_paths,
                            const std::vector<std::string>& overrides) {
+  require_shallow_toml(text, name, true);
   std::istringstream in(text);
   toml::value root;
   try {
     root = toml::parse(in, name);
   } catch (const toml::exception& e) {
-    throw InputError(name + ": TOML syntax error: " + std::string(e.what()));
+    // toml11's message spans several lines (a source excerpt with a caret): one line here, the
+    // file and line first, as every other message.
+    std::string what = e.what();
+    what = what.substr(0, what.find('\n'));
+    if (what.rfind("[error] ", 0) == 0) what.erase(0, 8);
+    const auto line = e.location().line();
+    throw InputError(name + (line > 0 ? ":" + std::to_string(line) : std::string()) +
+                     ": TOML syntax error: " + what);
   }
   for (const auto& o : overrides) apply_override(root, o);
   return parse_root(root, name, base_dir, check_paths);
 }
 
 CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  // Checked before opening: a FIFO without a writer blocked the open for ever.
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) throw InputError(file.string() + ": no such case file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(file.string() + ": is not a regular file (a folder, FIFO or device)");
   std::ifstream in(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file) || !in)
-    throw InputError(file.string() + ": cannot read the case file");
+  if (!in) throw InputError(file.string() + ": cannot read the case file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   auto dir = std::filesystem::absolute(file).parent_path();

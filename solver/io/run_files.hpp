@@ -31,14 +31,16 @@ std::filesystem::path snapshot_path(const std::filesystem::path& out_dir, std::i
 
 // A run killed while writing (SIGKILL, power loss) leaves that file's temporary behind (see
 // bfsph/atomic_file.hpp); a checkpoint's is full size. Removes every temporary of a solver output
-// (.run.h5.tmp<pid>, .checkpoint.h5.tmp<pid>, snapshots/.snap_<digits>.h5.tmp<pid>) and returns how
-// many. Only the solver's own names: a bfsph-postprocess writing into the same folder meanwhile
-// keeps its temporaries.
+// (.run.h5.tmp<pid>, .checkpoint.h5.tmp<pid>, snapshots/.snap_<digits>.h5.tmp<pid>) and of a
+// killed preprocessor (.case.h5.tmp<pid>, ...; see is_preprocess_output) and returns how many.
+// Only those names: a bfsph-postprocess writing into the same folder meanwhile keeps its
+// temporaries.
 std::size_t remove_stale_temporaries(const std::filesystem::path& out_dir);
 
 // ---- run.h5 -------------------------------------------------------------------------------------
 
-// Root attributes format, version, dx, threads, started (UTC ISO 8601); /case (resolved TOML);
+// Root attributes format, version, dx, threads, started (UTC ISO 8601), run_identity (of
+// case_data); /case (resolved TOML);
 // /bottom/{x,h,dh,d2h} and /bottom/spline/{knots,values,moments}; /walls/{id,xi,zeta,x,y,kind} for
 // every non-fluid particle, with x = ξ and y = ζ + h(ξ).
 void write_run_file(const std::filesystem::path& out_dir, const CaseData& case_data,
@@ -46,8 +48,25 @@ void write_run_file(const std::filesystem::path& out_dir, const CaseData& case_d
 
 // Reads OUT/run.h5 as finish_run_file will: throws InputError naming the file if it is missing,
 // truncated, foreign or of another version. A restart checks it first, so that a damaged run.h5
-// stops the restart at once instead of after the whole remaining run.
-void check_run_file(const std::filesystem::path& out_dir);
+// stops the restart at once instead of after the whole remaining run. Returns its run identity
+// ("" for a file written before identities were kept).
+std::string check_run_file(const std::filesystem::path& out_dir);
+
+// The root attribute run_identity of a run.h5, snapshot or checkpoint ("" if it has none), after
+// checking the file's format and version; throws InputError naming the file otherwise.
+std::string read_run_identity(const std::filesystem::path& file, const char* format,
+                              std::int64_t version);
+
+// Throws InputError naming `file` and `case_file` unless `found` (the run identity in `file`)
+// is `expected` (case_file's run_identity()): results of another case, or of the same case
+// preprocessed again with other physics or particles.
+void require_same_run(const std::filesystem::path& file, const std::string& found,
+                      const std::filesystem::path& case_file, const std::string& expected);
+
+// What a fresh (not --restart) solve removes before it starts: every snapshot (and snapshot
+// temporary) in OUT/snapshots and OUT/checkpoint.h5, so that no result of an earlier run is
+// taken for one of this run. Returns how many files were removed.
+std::size_t clear_previous_run(const std::filesystem::path& out_dir);
 
 // Per-step history, one entry per completed step, all five arrays the same length.
 struct StepLog {
@@ -90,13 +109,14 @@ void finish_run_file(const std::filesystem::path& out_dir, const RunSummary& sum
 // ---- snapshots ----------------------------------------------------------------------------------
 
 // Writes OUT/snapshots/snap_<state.output_index>.h5, creating the folder if needed: root
-// attributes format, version, time, step, index; for fluid particles only, id (int64), xi, zeta,
-// x, y, u, v, p (float32, deflated) and free_surface (int32). state.free_surface is indexed like
-// state.particles; an empty one is written as all zeros.
+// attributes format, version, time, step, index, run_identity; for fluid particles only, id
+// (int64), xi, zeta, x, y, u, v, p (float32, deflated) and free_surface (int32). state.free_surface
+// is indexed like state.particles; an empty one is written as all zeros.
 void write_snapshot(const std::filesystem::path& out_dir, const SolverState& state,
                     const CubicSpline& bottom);
 
 struct Snapshot {
+  std::string run_identity;  // "" in a file written before identities were kept
   double time = 0;
   std::int64_t step = 0;
   std::vector<std::int64_t> id;
@@ -109,8 +129,13 @@ struct Snapshot {
 // inconsistent file.
 Snapshot read_snapshot(const std::filesystem::path& path);
 
+// Throws InputError naming OUT/snapshots if it exists and is not a folder (a run would fail
+// on its first snapshot, and a postprocess would see none).
+void require_snapshot_folder(const std::filesystem::path& out_dir);
+
 // The snapshot files in OUT/snapshots in output order; temporary files (names beginning with '.')
-// and anything not named snap_<digits>.h5 are ignored. Empty if the folder does not exist.
+// and anything not named snap_<digits>.h5 are ignored. Empty if the folder does not exist;
+// require_snapshot_folder() first.
 std::vector<std::filesystem::path> list_snapshots(const std::filesystem::path& out_dir);
 
 // ---- checkpoint ---------------------------------------------------------------------------------

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "bfsph/case_config.hpp"
 #include "bfsph/error.hpp"
 #include "temp_dir.hpp"
@@ -33,6 +35,103 @@ std::string error_of(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+TEST(CaseConfig, ControlCharactersInAStringAreRefusedNamingTheLineAndKey) {
+  // They were written raw into case.resolved.toml and case.h5, which the solver then could not
+  // parse. Tab and newline stay allowed (a description may use them).
+  for (const char* escape : {"\\u0000", "\\u0001", "\\u0007", "\\u001f", "\\u007f", "\\r"}) {
+    SCOPED_TRACE(escape);
+    const auto e = error_of(std::string(minimal) + "[case]\nname = \"x" + escape + "y\"\n");
+    EXPECT_NE(e.find("case.toml:16: case.name holds the control character U+00"), std::string::npos)
+        << e;
+    const auto g =
+        error_of(std::string(minimal) + "[[gauge]]\nname = \"G" + escape + "\"\nx = 0.5\n");
+    EXPECT_NE(g.find("case.toml:16: gauge[0].name holds the control character"), std::string::npos)
+        << g;
+  }
+  EXPECT_EQ(error_of(std::string(minimal) + "[case]\ndescription = \"a\\tb\\nc\"\n"), "");
+}
+
+TEST(CaseConfig, QuotedTextOfEveryCharacterParsesBackUnchanged) {
+  // What the resolved case writes must read back: every byte below 0x80.
+  std::string all;
+  for (int c = 1; c < 0x80; ++c) all += static_cast<char>(c);
+  std::istringstream in("value = " + quote_toml(all) + "\n");
+  const auto parsed = toml::parse(in, "quoted");
+  EXPECT_EQ(parsed.as_table().at("value").as_string().str, all);
+}
+
+TEST(CaseConfig, GaugeNamesAreFileAndColumnNames) {
+  // "G,1" broke the gauges.csv header, "a/b" made a plot path under a folder that is not there.
+  for (const char* name : {"G,1", "a/b", "../../x", "G 1", "", "G\\n1", "Gé"}) {
+    SCOPED_TRACE(name);
+    const auto e = error_of(std::string(minimal) + "[[gauge]]\nname = \"" + name + "\"\nx = 0.5\n");
+    EXPECT_NE(e.find("case.toml:16: gauge[0].name = \""), std::string::npos) << e;
+    EXPECT_NE(e.find("a name may hold only letters, digits, '_', '.' and '-'"), std::string::npos)
+        << e;
+  }
+  EXPECT_EQ(error_of(std::string(minimal) + "[[gauge]]\nname = \"G-1.a_b\"\nx = 0.5\n"), "");
+}
+
+TEST(CaseConfig, DeepNestingIsRefusedBeforeParsing) {
+  // toml11 recurses once per level: 10^4 nested arrays or 2·10^4 inline tables overflowed the
+  // stack (SIGSEGV), as did a --set value of 1.2·10^4 levels.
+  const auto error_of_text = [](const std::string& text,
+                                const std::vector<std::string>& overrides = {}) -> std::string {
+    try {
+      parse_case_text(text, "deep.toml", ".", false, overrides);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string arrays = "a = " + std::string(10000, '[') + std::string(10000, ']') + "\n";
+  auto e = error_of_text(std::string(minimal) + arrays);
+  EXPECT_NE(e.find("deep.toml:15: arrays or inline tables nested deeper than 64 levels"),
+            std::string::npos)
+      << e.substr(0, 300);
+  std::string tables = "a = ";
+  for (int k = 0; k < 20000; ++k) tables += "{b=";
+  tables += "1" + std::string(20000, '}') + "\n";
+  e = error_of_text(std::string(minimal) + tables);
+  EXPECT_NE(e.find("deep.toml:15: arrays or inline tables nested deeper"), std::string::npos)
+      << e.substr(0, 300);
+  e = error_of_text(minimal, {"case.name=" + std::string(12000, '[') + std::string(12000, ']')});
+  EXPECT_NE(e.find("--set case.name:1: arrays or inline tables nested deeper"), std::string::npos)
+      << e.substr(0, 300);
+  EXPECT_LT(e.size(), 200u);
+  // Brackets in strings and comments, and table headers, are not nesting.
+  e = error_of_text(std::string(minimal) + "[case]\nname = \"" + std::string(100, '[') + "\" # " +
+                    std::string(100, '{') + "\n");
+  EXPECT_EQ(e.find("nested"), std::string::npos) << e;
+}
+
+TEST(CaseConfig, ValuesThatWereAcceptedWithoutAWord) {
+  const auto error_with = [](const std::vector<std::string>& overrides) -> std::string {
+    testing::TempDir dir;
+    dir.write("bed.csv", "0,0\n1,0\n");
+    try {
+      read_case(dir.write("case.toml", minimal), overrides);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto e = error_with({"time.dt_min=0.005"});
+  EXPECT_NE(e.find("time.dt_initial = 1e-04 must lie in [time.dt_min, time.dt_max] = [0.005,"),
+            std::string::npos)
+      << e;
+  e = error_with({"time.output_interval=1e-6", "time.end=0.05"});
+  EXPECT_NE(e.find("time.end / time.output_interval = 50000 snapshots, more than 20000"),
+            std::string::npos)
+      << e;
+  e = error_with({"particles.dx=0.1\n[physics]\nrho=2000"});
+  EXPECT_NE(e.find("--set particles.dx=0.1...: the value spans several lines"), std::string::npos)
+      << e;
+  // Blanks around the key are not part of it.
+  EXPECT_EQ(error_with({"particles.dx = 0.1"}), "");
+  EXPECT_EQ(error_with({" particles.dx=0.1"}), "");
 }
 
 TEST(CaseConfig, FillsDefaults) {
@@ -131,6 +230,7 @@ TEST(CaseConfig, MissingBedFileIsNamed) {
 TEST(CaseConfig, SyntaxErrorIsReported) {
   const auto msg = error_of("[geometry\nbottom = 1\n");
   EXPECT_NE(msg.find("TOML syntax error"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;  // one line, as every message
 }
 
 TEST(CaseConfig, ReferenceMustNameADeclaredGauge) {

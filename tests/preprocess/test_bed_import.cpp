@@ -50,6 +50,36 @@ TEST(BedTable, NonFiniteValueIsRejected) {
   EXPECT_NE(error_of("bed.csv", "0,0\n1,inf\n").find("non-finite"), std::string::npos);
 }
 
+TEST(BedTable, ALeadingByteOrderMarkIsStripped) {
+  // A spreadsheet's "CSV UTF-8": the mark made the first line unparsable, which was then dropped
+  // as the header (3 points of 4, silently), or blamed the coverage.
+  testing::TempDir dir;
+  auto p = read_bed_profile(dir.write("bed.csv", "\xEF\xBB\xBF-0.5,0.2\n0,0\n0.5,0.05\n1,0\n"),
+                            "bottom", 0.01);
+  ASSERT_EQ(p.x.size(), 4u);
+  EXPECT_DOUBLE_EQ(p.x[0], -0.5);
+  p = read_bed_profile(dir.write("header.csv", "\xEF\xBB\xBFx,z\n0,0\n1,0\n"), "bottom", 0.01);
+  EXPECT_EQ(p.x.size(), 2u);
+}
+
+TEST(BedTable, ExtraFieldsAreRefusedNotIgnored) {
+  // Decimal commas with ';' between the columns: "0,0;0,3" read as (0, 0), a flat bed.
+  auto msg = error_of("bed.csv", "x;z\n0,0;0,0\n1,0;0,3\n2,0;0,0\n");
+  EXPECT_NE(msg.find("bed.csv:2: expected two numbers"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("4 fields; decimal commas are not read"), std::string::npos) << msg;
+  msg = error_of("bed.csv", "0,0\n0.5,0 m\n1,0\n");
+  EXPECT_NE(msg.find("bed.csv:2: expected two numbers"), std::string::npos) << msg;
+  msg = error_of("bed.csv", "x,z,note\n0,0,a\n1,0,b\n");
+  EXPECT_NE(msg.find("bed.csv:2: expected two numbers"), std::string::npos) << msg;
+}
+
+TEST(BedTable, AFirstLineWithANumberIsDataNotAHeader) {
+  // Only names make a header: a first line holding a number was dropped when its first field
+  // was not one.
+  const auto msg = error_of("bed.csv", "x,0.2\n0,0\n0.5,0.05\n1,0\n");
+  EXPECT_NE(msg.find("bed.csv:1: expected two numbers"), std::string::npos) << msg;
+}
+
 TEST(BedTable, NeedsTwoPoints) {
   const auto msg = error_of("bed.csv", "x,z\n0,0\n");
   EXPECT_NE(msg.find("at least two points, found 1"), std::string::npos) << msg;
@@ -108,6 +138,40 @@ TEST(BedCad, WithoutTheGroupTheLowerEnvelopeIsTheBed) {
   const auto csv = read_bed_profile(dir.write("bed.csv", sill_csv), "bottom", 0.01);
   const auto geo = read_bed_profile(dir.write("bed.geo", sill_geo("")), "bottom", 0.01);
   expect_same_bed(csv, geo, 0.2);
+}
+
+TEST(BedCad, AModelInTheXzPlaneIsRefused) {
+  // z up and y = 0 everywhere: read as y over x, a flat bed, silently.
+  const auto msg =
+      error_of("xz.geo",
+               "Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0.05};\nPoint(3) = {2, 0, 0};\n"
+               "Line(1) = {1, 2};\nLine(2) = {2, 3};\nPhysical Curve(\"bottom\") = {1, 2};\n");
+  EXPECT_NE(msg.find("xz.geo: the model lies in the x-z plane (y = 0 everywhere, z from 0 to "
+                     "0.05 m)"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(BedCad, AGapBetweenTheBedsCurvesIsRefused) {
+  // Joined by a straight line before, silently.
+  const auto msg =
+      error_of("gap.geo",
+               "Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0};\nPoint(3) = {1.2, 0, 0};\n"
+               "Point(4) = {2, 0, 0};\nLine(1) = {1, 2};\nLine(2) = {3, 4};\n"
+               "Physical Curve(\"bottom\") = {1, 2};\n");
+  EXPECT_NE(msg.find("gap.geo: curve 1 ends at (1, 0) but the next one, curve 2, begins at "
+                     "(1.2, 0): the bed has a gap there"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(BedCad, PhysicalCurvesOfOtherNamesAreNotTheBed) {
+  // A model whose only group is "bed" fell back to the lower envelope of every curve.
+  const auto msg = error_of("bed.geo", sill_geo("Physical Curve(\"bed\") = {1, 2, 3, 4};\n"));
+  EXPECT_NE(msg.find("bed.geo: the model's physical curves are \"bed\", none is \"bottom\" "
+                     "(geometry.bottom_group)"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(BedCad, CurvedCadCurveIsSampledDensely) {

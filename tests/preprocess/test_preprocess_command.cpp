@@ -116,6 +116,47 @@ const BadInput bad_inputs[] = {
      "[guard]\nenergy_gain = -0.5\n"
      "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
      "case.toml:8: guard.energy_gain = -0.5 is out of range [0.0, 1e+06]"},
+    // Bed points closer than the smallest normal double made the spline non-finite: SIGFPE in
+    // CGAL, past a slope check that NaN passed.
+    {"subnormal_spacing", "bed.csv", "x,z\n0,0\n1e-310,0\n1,0\n", good_case,
+     "bed.csv:3: the bed point x = 1e-310 lies 1e-310 m from the previous one, closer than 1e-9"},
+    {"smallest_spacing", "bed.csv", "x,z\n0,0\n4.9e-324,0\n1,0\n", good_case,
+     "bed.csv:3: the bed point x = 4.94066e-324 lies"},
+    // A malformed reference file was found by the postprocess only, after the solve.
+    {"malformed_reference", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n[[gauge]]\nname = "
+     "\"G1\"\nx = 0.5\n[[reference]]\nquantity = \"gauge_depth\"\ngauge = \"G1\"\nfile = "
+     "\"bed.csv\"\n",
+     "bed.csv:1: expected the header \"t_s,depth_m\""},
+    // Water above the side walls was held by nothing but the position clamp, and above a lid it
+    // was dropped without a word.
+    {"water_above_the_walls", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\nheight = 0.2\n[particles]\n"
+     "dx = 0.05\n[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "the water reaches 0.3 m above the bed (at x = 0.025 m), above geometry.height = 0.2 m, the "
+     "top of the side walls"},
+    {"water_above_the_lid", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\nheight = 0.2\nlid = true\n"
+     "[particles]\ndx = 0.05\n[free_surface]\ndetection = \"none\"\n[[fluid]]\ntype = "
+     "\"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "above geometry.height = 0.2 m, the top of the domain, where the lid is"},
+    // An unbounded particle count: the polygon grew the preprocessor past 4 GB, dx = 1e-6 asked
+    // for 10^11 particles. Refused before the water regions are built.
+    {"huge_polygon", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "[[fluid]]\ntype = \"polygon\"\npoints = [[-1e12, -1e12], [1e12, -1e12], [1e12, 1e12], "
+     "[-1e12, 1e12]]\n",
+     "particles (water area up to 1e+12 m2 at particles.dx = 0.05 m, and the bed's wall layers) "
+     "exceed particles.max_count = 50000000"},
+    {"tiny_dx", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 1e-6\n"
+     "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "about 1.5e+11 particles"},
+    {"over_the_raised_limit", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "max_count = 50\n[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n",
+     "exceed particles.max_count = 50;"},
 };
 
 void PrintTo(const BadInput& bad, std::ostream* os) {
@@ -141,6 +182,84 @@ TEST_P(BadInputCase, FailsWithOneClearMessageAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Preprocess, BadInputCase, ::testing::ValuesIn(bad_inputs),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(PreprocessCommand, AFinelySampledWaterRegionNeedsNoStackInProportionToItsSize) {
+  // smoothing_length = 1e-4 samples the bed every 12.5 um: a water polygon of 4·10^4 vertices.
+  // Its area was summed in lazy-exact numbers, a DAG as deep as the polygon whose destructor
+  // recursed once per vertex: SIGSEGV at ~2.6·10^5 vertices on an 8 MB stack (a 1 400 m reach at
+  // dx = 0.02), here on a 1 MB one. The sum must take the same stack at any size.
+  testing::TempDir dir;
+  dir.write("bed.csv", "x,z\n0,0\n1,0\n");
+  std::string text = good_case;
+  text.replace(text.find("%BED%"), 5, "bed.csv");
+  const auto case_file = dir.write("case.toml", text);
+  const auto out = dir.path() / "out";
+  const auto r = testing::run_command(
+      "bash -c \"ulimit -s 1024; exec " + std::string(BFSPH_PREPROCESS) + " " +
+      testing::quoted(case_file) + " --set geometry.smoothing_length=1e-4 -o " +
+      testing::quoted(out) + "\"");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("water: area 0.15 m2"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "case.h5"));
+}
+
+TEST(PreprocessCommand, AnOutputThatIsAnInputOfTheCaseIsRefused) {
+  // -o into the case's own folder replaced the user's bed, named bottom.csv, with the samples
+  // table; the next preprocess then read that table as the bed, silently.
+  testing::TempDir dir;
+  const std::string bed = "x,z\n0,0\n0.5,0.05\n1,0\n";
+  dir.write("C/bottom.csv", bed);
+  std::string text = good_case;
+  text.replace(text.find("%BED%"), 5, "bottom.csv");
+  const auto case_file = dir.write("C/case.toml", text);
+  const auto r = run_preprocess(case_file, dir.path() / "C");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find("C/bottom.csv (geometry.bottom) is an output of bfsph in"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(testing::read_file_bytes(dir.path() / "C" / "bottom.csv"), bed);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "C" / "case.h5"));
+  // The case file itself, as the resolved case's name.
+  dir.write("D/bed.csv", bed);
+  text = good_case;
+  text.replace(text.find("%BED%"), 5, "bed.csv");
+  const auto resolved = dir.write("D/case.resolved.toml", text);
+  const auto r2 = run_preprocess(resolved, dir.path() / "D" / ".");
+  EXPECT_EQ(r2.status, 1) << r2.output;
+  EXPECT_NE(r2.output.find("case.resolved.toml (the case file) is an output of bfsph"),
+            std::string::npos)
+      << r2.output;
+  EXPECT_EQ(testing::read_file_bytes(resolved), text);
+  // The case's folder as OUT is fine when nothing clashes.
+  const auto r3 = run_preprocess(dir.path() / "D" / "case.resolved.toml", dir.path() / "D" / "out");
+  EXPECT_EQ(r3.status, 0) << r3.output;
+  dir.write("D/case.toml", text);
+  const auto r4 = run_preprocess(dir.path() / "D" / "case.toml", dir.path() / "D");
+  EXPECT_EQ(r4.status, 0) << r4.output;
+  EXPECT_EQ(testing::read_file_bytes(dir.path() / "D" / "bed.csv"), bed);
+}
+
+TEST(PreprocessCommand, AFolderOrAFifoAsAnInputIsNamedAndDoesNotHang) {
+  // A FIFO without a writer as the case file blocked the preprocessor for ever; a folder as the
+  // bed was "no such file".
+  testing::TempDir dir;
+  ASSERT_EQ(testing::run_command("mkfifo " + testing::quoted(dir.path() / "fifo.toml")).status, 0);
+  const auto r = testing::run_command("timeout 20 " + std::string(BFSPH_PREPROCESS) + " " +
+                                      testing::quoted(dir.path() / "fifo.toml") + " -o " +
+                                      testing::quoted(dir.path() / "out"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("fifo.toml: is not a regular file"), std::string::npos) << r.output;
+  std::filesystem::create_directories(dir.path() / "bed.csv");
+  std::string text = good_case;
+  text.replace(text.find("%BED%"), 5, "bed.csv");
+  const auto r2 = run_preprocess(dir.write("case.toml", text), dir.path() / "out");
+  EXPECT_EQ(r2.status, 1) << r2.output;
+  EXPECT_NE(r2.output.find("geometry.bottom = \"bed.csv\": is not a regular file"),
+            std::string::npos)
+      << r2.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
 
 TEST(PreprocessCommand, MissingCaseFileIsAnError) {
   testing::TempDir dir;

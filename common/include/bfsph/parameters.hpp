@@ -6,9 +6,12 @@
 
 #include <toml.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -123,6 +126,27 @@ class ParameterTable {
     return *this;
   }
 
+  // A name that becomes part of file names and CSV column names (a gauge's): letters, digits,
+  // '_', '.' and '-' only, so that it can neither leave its folder nor break a CSV header.
+  ParameterTable& name_text(std::string key, std::string S::*field, std::string doc) {
+    add(key, "name ([A-Za-z0-9_.-]+)", "", doc,
+        [=](S& s, const toml::value* v, const ReadContext& ctx) {
+          if (!v) throw missing(ctx, key, doc);
+          const auto text = read_string(*v, ctx, key);
+          const auto bad = std::find_if(text.begin(), text.end(), [](char c) {
+            return !(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ||
+                     c == '-');
+          });
+          if (text.empty() || bad != text.end())
+            throw InputError(where(ctx, *v) + ctx.key_prefix + key + " = " + quote_toml(text) +
+                             ": a name may hold only letters, digits, '_', '.' and '-'" +
+                             (text.empty() ? " and may not be empty" : ""));
+          s.*field = text;
+        },
+        [=](const S& s) { return quote_toml(s.*field); });
+    return *this;
+  }
+
   ParameterTable& choice(std::string key, std::string S::*field, std::string fallback,
                          std::vector<std::string> choices, std::string doc) {
     std::string list;
@@ -161,8 +185,11 @@ class ParameterTable {
           if (p.is_relative()) p = ctx.base_dir / p;
           p = p.lexically_normal();
           if (ctx.check_paths && !std::filesystem::is_regular_file(p))
-            throw InputError(where(ctx, *v) + ctx.key_prefix + key + " = \"" + text +
-                             "\": no such file (" + p.string() + ")");
+            throw InputError(where(ctx, *v) + ctx.key_prefix + key + " = \"" + text + "\": " +
+                             (std::filesystem::exists(p)
+                                  ? "is not a regular file (a folder, FIFO or device)"
+                                  : "no such file") +
+                             " (" + p.string() + ")");
           s.*field = p;
         },
         [=](const S& s) { return quote_toml((s.*field).string()); });
@@ -280,10 +307,23 @@ class ParameterTable {
     return x;
   }
 
+  // A string without control characters (U+0000-U+001F and U+007F) other than tab and newline:
+  // they reached case.h5 raw, and the solver could not parse its own case back.
   static std::string read_string(const toml::value& v, const ReadContext& ctx,
                                  const std::string& key) {
     if (!v.is_string()) throw type_error(ctx, v, key, "a string");
-    return v.as_string().str;
+    const auto& text = v.as_string().str;
+    for (std::size_t k = 0; k < text.size(); ++k) {
+      const auto c = static_cast<unsigned char>(text[k]);
+      if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7f) {
+        char code[8];
+        std::snprintf(code, sizeof code, "U+%04X", c);
+        throw InputError(where(ctx, v) + ctx.key_prefix + key + " holds the control character " +
+                         code + " at character " + std::to_string(k + 1) +
+                         " (not allowed in a case string)");
+      }
+    }
+    return text;
   }
 
   std::string name_, doc_;

@@ -39,6 +39,11 @@ using testing::run_command;
 
 const std::string solve_bin = BFSPH_SOLVE, post_bin = BFSPH_POSTPROCESS;
 
+// bfsph-solve on OUT, quiet and on one thread, with further arguments (e.g. " --restart").
+Run solve_one_thread(const fs::path& out, const std::string& args = "") {
+  return run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1" + args);
+}
+
 // Every regular file under `dir` with its bytes: "left exactly as it was" is equality of this.
 std::map<std::string, std::string> contents(const fs::path& dir) {
   std::map<std::string, std::string> files;
@@ -97,10 +102,18 @@ void make_stopped_run(const fs::path& out) {
                                " --set time.checkpoint_interval=0 -o " +
                                quoted(out));
   ASSERT_EQ(pre.status, 0) << pre.output;
-  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --max-steps 3");
+  const auto r = solve_one_thread(out, " --max-steps 3");
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_EQ(list_snapshots(out).size(), 2u);
   ASSERT_TRUE(fs::is_regular_file(checkpoint_path(out)));
+}
+
+// The same run continued to its end (0.03 s: four snapshots).
+void make_completed_run(const fs::path& out) {
+  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
+  const auto r = solve_one_thread(out, " --restart");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(list_snapshots(out).size(), 4u);
 }
 
 // ---- 1. damaged and wrong-version files --------------------------------------------------------
@@ -325,7 +338,7 @@ TEST(FullDisk, RestartOnAFullDiskKeepsEveryEarlierFileAndCanBeRepeated) {
   for (const auto& p : list_snapshots(out)) EXPECT_NO_THROW(read_snapshot(p)) << p;
   expect_no_temporary_files(out);
 
-  const auto again = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  const auto again = solve_one_thread(out, " --restart");
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(root_text(run_file_path(out), "status"), "completed");
   EXPECT_EQ(list_snapshots(out).size(), 4u);
@@ -425,11 +438,10 @@ TEST(LiveFolder, ASecondSolveOrAPreprocessIsRefusedAndTouchesNothing) {
   dir.write("out/.checkpoint.h5.tmp999999999", "a temporary of a live writer");
   const std::string holder = out.string() + " is being solved by pid " + std::to_string(first);
 
-  const auto second = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1");
+  const auto second = solve_one_thread(out);
   EXPECT_EQ(second.status, 1) << second.output;
   expect_one_line_naming(second, {holder});
-  const auto restart =
-      run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  const auto restart = solve_one_thread(out, " --restart");
   EXPECT_EQ(restart.status, 1) << restart.output;
   expect_one_line_naming(restart, {holder});
   const auto again = run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) +
@@ -487,7 +499,7 @@ TEST(MixedResults, PreprocessingWithAnotherEndKeepsTheRunForARestart) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("kept the results"), std::string::npos) << r.output;
   EXPECT_EQ(list_snapshots(out).size(), 2u);
-  const auto again = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  const auto again = solve_one_thread(out, " --restart");
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(root_text(run_file_path(out), "status"), "completed");
 }
@@ -497,12 +509,9 @@ TEST(MixedResults, ARestartToALaterEndWritesItsSnapshotsAndStopsAtTheEnd) {
   // time.end, it wrote no snapshot and stepped past the new end (0.1042 s for 0.1).
   testing::TempDir dir;
   const auto out = dir.path() / "out";
-  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
-  const auto done = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
-  ASSERT_EQ(done.status, 0) << done.output;
-  ASSERT_EQ(list_snapshots(out).size(), 4u);
+  ASSERT_NO_FATAL_FAILURE(make_completed_run(out));
   ASSERT_EQ(preprocess_dam_break(out, "--set time.end=0.05").status, 0);
-  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  const auto r = solve_one_thread(out, " --restart");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto snapshots = list_snapshots(out);
   ASSERT_EQ(snapshots.size(), 6u);
@@ -517,12 +526,8 @@ TEST(MixedResults, AFreshSolveRemovesTheSnapshotsAndCheckpointOfAnEarlierRun) {
   // A fresh run writing fewer snapshots than the last one had them presented as its own.
   testing::TempDir dir;
   const auto out = dir.path() / "out";
-  ASSERT_NO_FATAL_FAILURE(make_stopped_run(out));
-  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
-  ASSERT_EQ(r.status, 0) << r.output;
-  ASSERT_EQ(list_snapshots(out).size(), 4u);
-  const auto fresh =
-      run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --max-steps 1");
+  ASSERT_NO_FATAL_FAILURE(make_completed_run(out));
+  const auto fresh = solve_one_thread(out, " --max-steps 1");
   ASSERT_EQ(fresh.status, 0) << fresh.output;
   EXPECT_EQ(list_snapshots(out).size(), 1u);
   EXPECT_LE(read_checkpoint(checkpoint_path(out)).step, 1);  // not the earlier run's (step 8)
@@ -543,7 +548,7 @@ TEST(MixedResults, RestartUnderChangedGravityAndDensityIsRefusedNamingBothFiles)
   for (const char* f : {"checkpoint.h5", "run.h5"})
     fs::copy(kept / f, out / f, fs::copy_options::overwrite_existing);
   const auto before = contents(out);
-  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+  const auto r = solve_one_thread(out, " --restart");
   EXPECT_EQ(r.status, 1) << r.output;
   expect_one_line_naming(r, {checkpoint_path(out).string() + ": belongs to a run of another case",
                              (out / "case.h5").string()});
@@ -684,7 +689,7 @@ TEST(Checksums, AFlippedBitInACheckpointOrSnapshotIsNamed) {
     fs::copy(base, out, fs::copy_options::recursive);
     ASSERT_NO_FATAL_FAILURE(flip_bit(checkpoint_path(out), "/particles/zeta", 100, bit));
     const auto before = contents(out);
-    const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --restart");
+    const auto r = solve_one_thread(out, " --restart");
     EXPECT_EQ(r.status, 1) << r.output;
     expect_one_line_naming(
         r, {checkpoint_path(out).string() + ": cannot read dataset /particles/zeta (corrupted: its "
@@ -718,7 +723,7 @@ TEST(KilledPreprocess, ItsTemporariesAreSweptByTheNextPreprocessOrSolve) {
   ASSERT_EQ(preprocess_dam_break(out, "").status, 0);
   for (const auto& name : left) EXPECT_FALSE(fs::exists(out / name)) << name;
   leave();
-  const auto r = run_command(solve_bin + " " + quoted(out) + " --quiet --threads 1 --max-steps 1");
+  const auto r = solve_one_thread(out, " --max-steps 1");
   ASSERT_EQ(r.status, 0) << r.output;
   for (const auto& name : left) EXPECT_FALSE(fs::exists(out / name)) << name;
   EXPECT_TRUE(fs::exists(out / ".notes.txt.tmp7"));

@@ -1,12 +1,14 @@
 // Exact answers through the real commands. A block of water released on a uniform frictionless
 // incline: whatever the block does inside (its ends collapse), the bed pushes only along its
 // normal and the free surface not at all, so its centre of mass accelerates at exactly g sin θ
-// along the slope. And a standing wave in a closed tank: linear theory's period, no growth.
+// along the slope. A standing wave in a closed tank: linear theory's period, no growth. And the
+// planar surface of a parabolic basin, whose oscillation has Thacker's exact period.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -135,6 +137,54 @@ TEST(StandingWave, SloshesAtLinearTheorysPeriodWithoutGrowing) {
   EXPECT_NEAR(period / exact, 1.0, 0.04);
   EXPECT_LT(peak[2], 1.1 * peak[0]) << "the wave grows";
   EXPECT_GT(peak[2], 0.7 * peak[0]) << "the wave is damped";
+}
+
+// Thacker (1981): in the basin h(x) = h0 ((x − c)² / a² − 1) a planar free surface stays planar
+// and oscillates with the period 2π a / √(2 g h0), 4.486 s for a = 1 m, h0 = 0.1 m (shallow
+// water; h0 / a = 0.1 keeps the vertical accelerations small). Released at rest with the surface
+// tilted by 0.02, the water's centre of mass swings back to its start after each period.
+// Measured 2026-12-22: 4.425 s over two periods (−1.4 %); its shoreline is a layer of one or two
+// particles, where the energy rises by 3.5 % over the 9 s.
+TEST(ThackerBasin, PlanarSurfaceOscillatesWithThackersPeriod) {
+  testing::TempDir dir;
+  const double a = 1.0, h0 = 0.1, c = 1.5;
+  std::ostringstream bed;
+  bed << "x,z\n" << std::setprecision(10);
+  for (int k = 0; k <= 600; ++k) {
+    const double x = 3.0 * k / 600;
+    bed << x << ',' << std::min(h0 * ((x - c) * (x - c) / (a * a) - 1), 0.12) << '\n';
+  }
+  dir.write("bed.csv", bed.str());
+  const auto case_file = dir.write(
+      "case.toml",
+      "[case]\nname = \"thacker_basin\"\n"
+      "[geometry]\nbottom = \"bed.csv\"\nx_min = 0.0\nx_max = 3.0\nheight = 0.3\n"
+      "smoothing_length = 0.02\n[particles]\ndx = 0.01\n[time]\nend = 9.0\noutput_interval = 0.05\n"
+      "[[fluid]]\ntype = \"polygon\"\npoints = [[0.0, -0.5], [3.0, -0.5], [3.0, 0.03], [0.0, "
+      "-0.03]]\n");
+  const auto out = dir.path() / "out";
+  const auto pre =
+      run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " -o " + quoted(out));
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  const auto r = run_command(std::string(BFSPH_SOLVE) + " " + quoted(out) + " --quiet --threads 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::vector<double> t, centre;
+  for (const auto& p : list_snapshots(out)) {
+    const auto s = read_snapshot(p);
+    double sum = 0;
+    for (double x : s.x) sum += x;
+    t.push_back(s.time);
+    centre.push_back(sum / static_cast<double>(s.size()) - c);
+  }
+  std::vector<double> returns;  // the times the centre is back at a maximum
+  for (std::size_t k = 1; k + 1 < centre.size(); ++k)
+    if (centre[k] > 0.05 && centre[k] > centre[k - 1] && centre[k] >= centre[k + 1])
+      returns.push_back(t[k]);
+  ASSERT_EQ(returns.size(), 2u) << "two periods in 9 s";
+  const double period = returns.back() / 2;
+  const double exact = 2 * M_PI * a / std::sqrt(2 * 9.81 * h0);
+  std::cout << "period " << period << " s, Thacker " << exact << " s\n";
+  EXPECT_NEAR(period / exact, 1.0, 0.03);
 }
 
 }  // namespace

@@ -17,20 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string field;
-  while (std::getline(ss, field, ',')) out.push_back(trim(field));
-  return out;
-}
-
 // Shepard-normalised kernel sum of u or v at (x, y); NaN where no particle is within the support.
 double shepard(const solver::Snapshot& s, const std::vector<double>& volume,
                const operators::Kernel& kernel, double x, double y, bool want_u) {
@@ -63,46 +49,6 @@ std::optional<double> rmse(const CavityTable& t, const std::function<double(doub
 }
 
 }  // namespace
-
-std::optional<CavityTable> read_cavity_table(const fs::path& file, const std::string& coordinate,
-                                             const std::string& quantity, double re) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open the cavity reference table");
-  CavityTable t;
-  t.file = file.string();
-  std::size_t column = 0;
-  bool header_seen = false;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    line = trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
-    const auto fields = split(line);
-    const auto where = file.string() + ":" + std::to_string(number) + ": ";
-    if (!header_seen) {
-      if (fields.empty() || fields[0] != coordinate)
-        throw InputError(where + "expected a header starting with \"" + coordinate + "\"");
-      const std::string prefix = quantity + "_Re";
-      for (std::size_t c = 1; c < fields.size(); ++c) {
-        if (fields[c].rfind(prefix, 0) != 0) continue;
-        const double n = std::strtod(fields[c].c_str() + prefix.size(), nullptr);
-        if (n > 0 && std::abs(n - re) <= 0.01 * n) column = c;
-      }
-      if (column == 0) return std::nullopt;
-      t.column = fields[column];
-      header_seen = true;
-      continue;
-    }
-    if (fields.size() <= column) throw InputError(where + "too few columns");
-    char* end = nullptr;
-    const double s = std::strtod(fields[0].c_str(), &end);
-    const double v = std::strtod(fields[column].c_str(), nullptr);
-    if (end == fields[0].c_str()) throw InputError(where + "expected numbers");
-    t.s.push_back(s);
-    t.value.push_back(v);
-  }
-  if (t.s.empty()) throw InputError(file.string() + ": no data rows");
-  return t;
-}
 
 double kinetic_energy(const solver::Snapshot& s, const std::vector<double>& volume) {
   double e = 0;

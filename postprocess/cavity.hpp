@@ -14,21 +14,9 @@
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
 #include "io/run_files.hpp"
+#include "reference_data.hpp"
 
 namespace bfsph::post {
-
-// One column of a Ghia table: coordinate s (y/L or x/L) and value (u/U or v/U).
-struct CavityTable {
-  std::string file, column;
-  std::vector<double> s, value;
-};
-
-// Reads a comma-separated table with '#' comments whose header is `coordinate,<quantity>_Re<N>,...`
-// and keeps the column whose N is within 1 % of `re`. Empty when no column matches; InputError
-// naming file:line for a malformed file.
-std::optional<CavityTable> read_cavity_table(const std::filesystem::path& file,
-                                             const std::string& coordinate,
-                                             const std::string& quantity, double re);
 
 struct CavityProfile {
   std::vector<double> s, sim;  // dimensionless coordinate, simulated u/U or v/U

@@ -110,4 +110,45 @@ std::optional<double> arrival_time(const Series& s, double threshold) {
   return std::nullopt;
 }
 
+std::optional<CavityTable> read_cavity_table(const std::filesystem::path& file,
+                                             const std::string& coordinate,
+                                             const std::string& quantity, double re) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot open the cavity reference table");
+  CavityTable t;
+  t.file = file.string();
+  std::size_t column = 0;
+  bool header_seen = false;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const auto fields = split_fields(line);
+    const auto where = file.string() + ":" + std::to_string(number) + ": ";
+    if (!header_seen) {
+      if (fields.empty() || fields[0] != coordinate)
+        throw InputError(where + "expected a header starting with \"" + coordinate + "\"");
+      const std::string prefix = quantity + "_Re";
+      for (std::size_t c = 1; c < fields.size(); ++c) {
+        if (fields[c].rfind(prefix, 0) != 0) continue;
+        const double n = std::strtod(fields[c].c_str() + prefix.size(), nullptr);
+        if (n > 0 && std::abs(n - re) <= 0.01 * n) column = c;
+      }
+      if (column == 0) return std::nullopt;
+      t.column = fields[column];
+      header_seen = true;
+      continue;
+    }
+    if (fields.size() <= column) throw InputError(where + "too few columns");
+    char* end = nullptr;
+    const double s = std::strtod(fields[0].c_str(), &end);
+    const double v = std::strtod(fields[column].c_str(), nullptr);
+    if (end == fields[0].c_str()) throw InputError(where + "expected numbers");
+    t.s.push_back(s);
+    t.value.push_back(v);
+  }
+  if (t.s.empty()) throw InputError(file.string() + ": no data rows");
+  return t;
+}
+
 }  // namespace bfsph::post

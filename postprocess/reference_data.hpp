@@ -3,6 +3,7 @@
 //   gauge_depth:    CSV with header t_s,depth_m (m over s)
 //   front_position: CSV with header T,Z (T = t sqrt(2g/L), Z = front / L; L the initial column
 //   width)
+//   cavity_u, cavity_v: Ghia-style tables, `y,u_Re<N>,...` and `x,v_Re<N>,...`
 // Digitised curves often list points out of time order; rows are sorted by time on reading.
 #pragma once
 
@@ -42,5 +43,18 @@ Comparison compare(const Series& simulated, const Series& measured);
 // or below it and the first one above it. Empty when it never rises above it, or when it is above
 // from its first sample on (already wet: there is no arrival to time).
 std::optional<double> arrival_time(const Series& s, double threshold);
+
+// One column of a Ghia table: coordinate s (y/L or x/L) and value (u/U or v/U).
+struct CavityTable {
+  std::string file, column;
+  std::vector<double> s, value;
+};
+
+// Reads a comma-separated table with '#' comments whose header is `coordinate,<quantity>_Re<N>,...`
+// and keeps the column whose N is within 1 % of `re`. Empty when no column matches; InputError
+// naming file:line for a malformed file.
+std::optional<CavityTable> read_cavity_table(const std::filesystem::path& file,
+                                             const std::string& coordinate,
+                                             const std::string& quantity, double re);
 
 }  // namespace bfsph::post

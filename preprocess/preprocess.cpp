@@ -212,6 +212,12 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
   for (const auto& ref : c.references) {
     if (ref.quantity == "gauge_depth") post::read_reference_csv(ref.file, "t_s", "depth_m");
     if (ref.quantity == "front_position") post::read_reference_csv(ref.file, "T", "Z");
+    // The postprocess scores the column of the run's Reynolds number U L / ν (none: no score).
+    const double re = c.physics.nu > 0 ? std::abs(c.physics.lid_velocity) *
+                                             (c.geometry.x_max - c.geometry.x_min) / c.physics.nu
+                                       : 0;
+    if (ref.quantity == "cavity_u") post::read_cavity_table(ref.file, "y", "u", re);
+    if (ref.quantity == "cavity_v") post::read_cavity_table(ref.file, "x", "v", re);
   }
   const double dx = c.particles.dx;
   const double cad_spacing =

@@ -129,6 +129,11 @@ const BadInput bad_inputs[] = {
      "\"G1\"\nx = 0.5\n[[reference]]\nquantity = \"gauge_depth\"\ngauge = \"G1\"\nfile = "
      "\"bed.csv\"\n",
      "bed.csv:1: expected the header \"t_s,depth_m\""},
+    {"malformed_cavity_reference", "bed.csv", "0,0\n1,0\n",
+     "[geometry]\nbottom = \"%BED%\"\nx_min = 0.0\nx_max = 1.0\n[particles]\ndx = 0.05\n"
+     "[[fluid]]\ntype = \"level\"\nlevel = 0.3\nx0 = 0.0\nx1 = 0.5\n[[reference]]\nquantity = "
+     "\"cavity_u\"\nfile = \"bed.csv\"\n",
+     "bed.csv:1: expected a header starting with \"y\""},
     // Water above the side walls was held by nothing but the position clamp, and above a lid it
     // was dropped without a word.
     {"water_above_the_walls", "bed.csv", "0,0\n1,0\n",

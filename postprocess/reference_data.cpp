@@ -34,31 +34,42 @@ bool parse_number(const std::string& s, double& value) {
   return end == s.c_str() + s.size() && std::isfinite(value);
 }
 
-}  // namespace
-
-Series read_reference_csv(const std::filesystem::path& file, const std::string& t_column,
-                          const std::string& value_column) {
+// Calls row(fields, where) for each line of a comma-separated file that is not blank or a '#'
+// comment, where = "file:line: "; reading stops when row returns false.
+template <class Row>
+void for_each_row(const std::filesystem::path& file, const std::string& what, Row&& row) {
   std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open reference data");
-  std::vector<std::pair<double, double>> rows;
-  bool header_seen = false;
+  if (!in) throw InputError(file.string() + ": cannot open " + what);
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     line = trim(line.substr(0, line.find('#')));
     if (line.empty()) continue;
-    const auto fields = split_fields(line);
-    const auto where = file.string() + ":" + std::to_string(number) + ": ";
-    if (!header_seen) {
-      if (fields.size() != 2 || fields[0] != t_column || fields[1] != value_column)
-        throw InputError(where + "expected the header \"" + t_column + "," + value_column + "\"");
-      header_seen = true;
-      continue;
-    }
-    double t = 0, v = 0;
-    if (fields.size() != 2 || !parse_number(fields[0], t) || !parse_number(fields[1], v))
-      throw InputError(where + "expected two numbers");
-    rows.emplace_back(t, v);
+    if (!row(split_fields(line), file.string() + ":" + std::to_string(number) + ": ")) return;
   }
+}
+
+}  // namespace
+
+Series read_reference_csv(const std::filesystem::path& file, const std::string& t_column,
+                          const std::string& value_column) {
+  std::vector<std::pair<double, double>> rows;
+  bool header_seen = false;
+  for_each_row(
+      file, "reference data",
+      [&](const std::vector<std::string>& fields, const std::string& where) {
+        if (!header_seen) {
+          if (fields.size() != 2 || fields[0] != t_column || fields[1] != value_column)
+            throw InputError(where + "expected the header \"" + t_column + "," + value_column +
+                             "\"");
+          header_seen = true;
+          return true;
+        }
+        double t = 0, v = 0;
+        if (fields.size() != 2 || !parse_number(fields[0], t) || !parse_number(fields[1], v))
+          throw InputError(where + "expected two numbers");
+        rows.emplace_back(t, v);
+        return true;
+      });
   if (rows.empty()) throw InputError(file.string() + ": no data rows");
   std::stable_sort(rows.begin(), rows.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -113,40 +124,37 @@ std::optional<double> arrival_time(const Series& s, double threshold) {
 std::optional<CavityTable> read_cavity_table(const std::filesystem::path& file,
                                              const std::string& coordinate,
                                              const std::string& quantity, double re) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open the cavity reference table");
   CavityTable t;
   t.file = file.string();
   std::size_t column = 0;
-  bool header_seen = false;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    line = trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
-    const auto fields = split_fields(line);
-    const auto where = file.string() + ":" + std::to_string(number) + ": ";
-    if (!header_seen) {
-      if (fields.empty() || fields[0] != coordinate)
-        throw InputError(where + "expected a header starting with \"" + coordinate + "\"");
-      const std::string prefix = quantity + "_Re";
-      for (std::size_t c = 1; c < fields.size(); ++c) {
-        if (fields[c].rfind(prefix, 0) != 0) continue;
-        const double n = std::strtod(fields[c].c_str() + prefix.size(), nullptr);
-        if (n > 0 && std::abs(n - re) <= 0.01 * n) column = c;
-      }
-      if (column == 0) return std::nullopt;
-      t.column = fields[column];
-      header_seen = true;
-      continue;
-    }
-    if (fields.size() <= column) throw InputError(where + "too few columns");
-    char* end = nullptr;
-    const double s = std::strtod(fields[0].c_str(), &end);
-    const double v = std::strtod(fields[column].c_str(), nullptr);
-    if (end == fields[0].c_str()) throw InputError(where + "expected numbers");
-    t.s.push_back(s);
-    t.value.push_back(v);
-  }
+  bool header_seen = false, no_column = false;
+  for_each_row(
+      file, "the cavity reference table",
+      [&](const std::vector<std::string>& fields, const std::string& where) {
+        if (!header_seen) {
+          if (fields.empty() || fields[0] != coordinate)
+            throw InputError(where + "expected a header starting with \"" + coordinate + "\"");
+          const std::string prefix = quantity + "_Re";
+          for (std::size_t c = 1; c < fields.size(); ++c) {
+            if (fields[c].rfind(prefix, 0) != 0) continue;
+            const double n = std::strtod(fields[c].c_str() + prefix.size(), nullptr);
+            if (n > 0 && std::abs(n - re) <= 0.01 * n) column = c;
+          }
+          no_column = column == 0;
+          if (!no_column) t.column = fields[column];
+          header_seen = true;
+          return !no_column;
+        }
+        if (fields.size() <= column) throw InputError(where + "too few columns");
+        char* end = nullptr;
+        const double s = std::strtod(fields[0].c_str(), &end);
+        const double v = std::strtod(fields[column].c_str(), nullptr);
+        if (end == fields[0].c_str()) throw InputError(where + "expected numbers");
+        t.s.push_back(s);
+        t.value.push_back(v);
+        return true;
+      });
+  if (no_column) return std::nullopt;
   if (t.s.empty()) throw InputError(file.string() + ": no data rows");
   return t;
 }

@@ -25,6 +25,16 @@ namespace fs = std::filesystem;
 using testing::quoted;
 using testing::run_command;
 
+// bfsph-preprocess CASE_FILE [SETS] -o OUT, then bfsph-solve OUT on one thread; the solver's exit
+// status (a failed preprocess is a test failure).
+int preprocess_and_solve(const fs::path& case_file, const fs::path& out,
+                         const std::string& sets = "") {
+  const auto pre = run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " " +
+                               sets + " -o " + quoted(out));
+  EXPECT_EQ(pre.status, 0) << pre.output;
+  return run_command(std::string(BFSPH_SOLVE) + " " + quoted(out) + " --quiet --threads 1").status;
+}
+
 struct InclineRun {
   double acceleration = 0;  // least-squares slope of the mean along-slope velocity [m/s²]
   double end_time = 0;      // of the last snapshot
@@ -47,10 +57,7 @@ InclineRun release_block(const testing::TempDir& dir, double slope, double end,
        << y(3.5, -1) << "], [3.5, " << y(3.5, 0.2) << "], [2.5, " << y(2.5, 0.2) << "]]\n";
   const auto case_file = dir.write("case.toml", toml.str());
   const auto out = dir.path() / "out";
-  const auto pre = run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " " +
-                               sets + " -o " + quoted(out));
-  EXPECT_EQ(pre.status, 0) << pre.output;
-  run_command(std::string(BFSPH_SOLVE) + " " + quoted(out) + " --quiet --threads 1");
+  preprocess_and_solve(case_file, out, sets);  // a run the guard stops is scored to its stop
   InclineRun r;
   r.log = testing::read_file_bytes(out / "solve.log");
   const double norm = std::hypot(1.0, slope);
@@ -108,11 +115,7 @@ TEST(StandingWave, SloshesAtLinearTheorysPeriodWithoutGrowing) {
                 "[[fluid]]\ntype = \"polygon\"\npoints = [[0.0, -0.1], [2.0, -0.1], [2.0, 0.29], "
                 "[0.0, 0.31]]\n");
   const auto out = dir.path() / "out";
-  const auto pre =
-      run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " -o " + quoted(out));
-  ASSERT_EQ(pre.status, 0) << pre.output;
-  ASSERT_EQ(
-      run_command(std::string(BFSPH_SOLVE) + " " + quoted(out) + " --quiet --threads 1").status, 0);
+  ASSERT_EQ(preprocess_and_solve(case_file, out), 0);
   // The surface at the left wall: the highest particle of the wall column.
   std::vector<double> t, top;
   for (const auto& p : list_snapshots(out)) {
@@ -163,11 +166,7 @@ TEST(ThackerBasin, PlanarSurfaceOscillatesWithThackersPeriod) {
       "[[fluid]]\ntype = \"polygon\"\npoints = [[0.0, -0.5], [3.0, -0.5], [3.0, 0.03], [0.0, "
       "-0.03]]\n");
   const auto out = dir.path() / "out";
-  const auto pre =
-      run_command(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " -o " + quoted(out));
-  ASSERT_EQ(pre.status, 0) << pre.output;
-  const auto r = run_command(std::string(BFSPH_SOLVE) + " " + quoted(out) + " --quiet --threads 1");
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(preprocess_and_solve(case_file, out), 0);
   std::vector<double> t, centre;
   for (const auto& p : list_snapshots(out)) {
     const auto s = read_snapshot(p);

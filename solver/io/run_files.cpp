@@ -73,6 +73,12 @@ std::size_t remove_stale_temporaries(const fs::path& out_dir) {
 
 namespace {
 
+// The root attribute run_identity of run.h5, a checkpoint or a snapshot; "" in one written
+// before identities were kept.
+std::string stored_run_identity(const H5File& file) {
+  return file.has_attribute("/", "run_identity") ? file.attribute_text("/", "run_identity") : "";
+}
+
 // Everything write_run_file puts in run.h5. finish_run_file reads it back from the file rather
 // than asking the caller to keep the case around until the end of the run.
 struct RunStart {
@@ -117,8 +123,7 @@ RunStart read_start(const H5File& file) {
   s.dx = file.attribute_double("/", "dx");
   s.threads = file.attribute_int("/", "threads");
   s.started = file.attribute_text("/", "started");
-  if (file.has_attribute("/", "run_identity"))
-    s.run_identity = file.attribute_text("/", "run_identity");
+  s.run_identity = stored_run_identity(file);
   s.resolved_toml = file.read_text("/case");
   s.bottom_x = file.read_doubles("/bottom/x");
   s.bottom_h = file.read_doubles("/bottom/h");
@@ -204,7 +209,7 @@ std::string check_run_file(const fs::path& out_dir) {
 std::string read_run_identity(const fs::path& file, const char* format, std::int64_t version) {
   const auto f = H5File::open_read(file);
   require_format(f, format, version);
-  return f.has_attribute("/", "run_identity") ? f.attribute_text("/", "run_identity") : "";
+  return stored_run_identity(f);
 }
 
 void require_same_run(const fs::path& file, const std::string& found, const fs::path& case_file,
@@ -366,8 +371,7 @@ Snapshot read_snapshot(const fs::path& path) {
   const auto file = H5File::open_read(path);
   require_format(file, snapshot_format, snapshot_version);
   Snapshot s;
-  if (file.has_attribute("/", "run_identity"))
-    s.run_identity = file.attribute_text("/", "run_identity");
+  s.run_identity = stored_run_identity(file);
   s.time = file.attribute_double("/", "time");
   s.step = file.attribute_int("/", "step");
   s.id = file.read_int64("/id");
@@ -450,8 +454,7 @@ SolverState read_checkpoint(const fs::path& path) {
   const auto file = H5File::open_read(path);
   require_format(file, checkpoint_format, checkpoint_version);
   SolverState s;
-  if (file.has_attribute("/", "run_identity"))
-    s.run_identity = file.attribute_text("/", "run_identity");
+  s.run_identity = stored_run_identity(file);
   s.time = file.attribute_double("/", "time");
   s.step = file.attribute_int("/", "step");
   s.dt = file.attribute_double("/", "dt");

@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
     bfsph::FolderLock::require_free(out_dir);
     const auto result = bfsph::preprocess(case_file, overrides);
     for (const auto& w : result.bed.warnings) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : result.warnings) std::cerr << "warning: " << w << "\n";
     const auto note = bfsph::write_outputs(result, out_dir);
     bfsph::print_report(result, std::cout);
     if (!note.empty()) std::cout << note << "\n";

@@ -23,6 +23,11 @@ namespace bfsph {
 
 namespace {
 
+// The seeded water may differ from the regions' area by this fraction before the preprocessor
+// warns: the cases of geometries/ differ by 0.13 % at most (cadam_long, dx = 0.04), and a
+// region thinner than the spacing by tens of per cent.
+constexpr double seeded_volume_tolerance = 0.02;
+
 int wall_layers(const CaseConfig& c) {
   if (c.particles.wall_layers > 0) return c.particles.wall_layers;
   return static_cast<int>(std::ceil(c.support_radius() / c.particles.dx - 1e-9));
@@ -252,6 +257,21 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
   if (seeded.particles.count(ParticleKind::fluid) == 0)
     throw InputError(c.source.string() + ": particles.dx = " + format_real(dx) +
                      " leaves no fluid particle in the water regions");
+  for (std::size_t i = 0; i < seeded.particles.size(); ++i)
+    if (seeded.particles.kind[i] == static_cast<int>(ParticleKind::fluid)) r.seeded_volume += seeded.particles.volume[i];
+  // The lattice holds the regions to within about half a spacing around their outline; more than
+  // that is water the case describes but the solver will not have (a region thinner than the
+  // spacing, or cut by the domain), and nothing else would say so.
+  if (std::abs(r.seeded_volume - r.water_area) > seeded_volume_tolerance * r.water_area) {
+    std::ostringstream os;
+    os << std::setprecision(3) << "the " << seeded.particles.count(ParticleKind::fluid)
+       << " fluid particles hold " << r.seeded_volume << " m2 of water, "
+       << 100 * (r.seeded_volume - r.water_area) / r.water_area << " % of the " << r.water_area
+       << " m2 the water regions describe; the regions are not resolved by particles.dx = "
+       << dx << " (lower it" << (c.particles.fit_surface ? "" : ", or set particles.fit_surface")
+       << ") or lie partly outside the domain";
+    r.warnings.push_back(os.str());
+  }
   r.config.geometry.height = seeded.height;  // resolved values, written back
   r.config.particles.wall_layers = r.wall_layers;
 
@@ -428,7 +448,12 @@ void print_report(const PreprocessResult& r, std::ostream& os) {
      << "; max |h'| = " << r.bed.max_slope << " at x = " << r.bed.slope_x
      << "; max |h''| = " << r.bed.max_curvature << " 1/m at x = " << r.bed.curvature_x << "\n";
   os << "  water: area " << r.water_area << " m2 (area/dx^2 = " << r.water_area / (dx * dx)
-     << ")\n";
+     << "), seeded " << r.seeded_volume << " m2 (";
+  // Round-off is not a difference: to the hundredth of a per cent, so "+0.00" when they agree.
+  const double difference =
+      std::round(1e4 * (r.seeded_volume - r.water_area) / std::max(r.water_area, 1e-300)) / 100;
+  os << std::fixed << std::setprecision(2) << std::showpos << (difference == 0 ? 0.0 : difference)
+     << std::noshowpos << std::defaultfloat << std::setprecision(4) << " %)\n";
   os << "  particles: " << pa.count(ParticleKind::fluid) << " fluid, "
      << pa.count(ParticleKind::wall) << " wall, " << pa.count(ParticleKind::dummy)
      << " dummy; dx = " << dx << " m, support " << c.support_radius() << " m, " << r.wall_layers

@@ -29,7 +29,9 @@ struct PreprocessResult {
   BedReport bed;
   CaseData data;
   double water_area = 0;
+  double seeded_volume = 0;  // of the fluid particles: the water the solver gets
   int wall_layers = 0;
+  std::vector<std::string> warnings;  // of the seeding (the bed's are in `bed`)
 };
 
 // The whole stage except writing; throws InputError for any bad input.

@@ -208,6 +208,30 @@ TEST(PreprocessCommand, AFinelySampledWaterRegionNeedsNoStackInProportionToItsSi
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "case.h5"));
 }
 
+TEST(PreprocessCommand, WaterTheParticlesDoNotHoldIsAWarning) {
+  // A layer 1.4 spacings deep is seeded with one row: without fit_surface (which gives the top row
+  // the rest of the depth) it holds 0.05 of its 0.07 m. The preprocessor printed the regions' area
+  // and said nothing of the particles' (D8 of the adversarial round two).
+  testing::TempDir dir;
+  dir.write("bed.csv", "x,z\n0,0\n1,0\n");
+  std::string text = good_case;
+  text.replace(text.find("%BED%"), 5, "bed.csv");
+  const auto case_file = dir.write("case.toml", text);
+  const auto resolved = run_preprocess(case_file, dir.path() / "out");
+  ASSERT_EQ(resolved.status, 0) << resolved.output;
+  EXPECT_EQ(resolved.output.find("warning"), std::string::npos) << resolved.output;
+  EXPECT_NE(resolved.output.find("seeded 0.15 m2 (+0.00 %)"), std::string::npos) << resolved.output;
+  text.replace(text.find("level = 0.3"), 11, "level = 0.07");
+  text.replace(text.find("dx = 0.05\n"), 10, "dx = 0.05\nfit_surface = false\n");
+  const auto thin = run_preprocess(dir.write("thin.toml", text), dir.path() / "thin");
+  ASSERT_EQ(thin.status, 0) << thin.output;
+  EXPECT_NE(thin.output.find("warning: the 10 fluid particles hold 0.025 m2 of water, -28.6 % of "
+                             "the 0.035 m2 the water regions describe; the regions are not resolved by "
+                             "particles.dx = 0.05 (lower it, or set particles.fit_surface)"),
+            std::string::npos)
+      << thin.output;
+}
+
 TEST(PreprocessCommand, AnOutputThatIsAnInputOfTheCaseIsRefused) {
   // -o into the case's own folder replaced the user's bed, named bottom.csv, with the samples
   // table; the next preprocess then read that table as the bed, silently.

@@ -2,6 +2,7 @@
 add_library(bfsph_preprocess STATIC
   bed_profile_table.cpp
   bed_profile_cad.cpp
+  geo_script_check.cpp
   bed_smoothing.cpp
   water_regions.cpp
   seeding.cpp

@@ -35,4 +35,9 @@ void require_function_of_x(const BedProfile& profile);
 
 bool is_cad_file(const std::filesystem::path& file);
 
+// A .geo script (and every file it includes) before gmsh runs it: throws InputError naming the
+// file and line of an Include cycle, a missing include, or a statement that acts outside the
+// model (SystemCall, Save, Exit, Printf > file, ...).
+void check_geo_script(const std::filesystem::path& file);
+
 }  // namespace bfsph

@@ -1,6 +1,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -113,9 +114,8 @@ BedProfile chain(std::vector<Polyline> curves, const std::string& file) {
       std::reverse(c.x.begin(), c.x.end());
       std::reverse(c.y.begin(), c.y.end());
     }
-  std::sort(curves.begin(), curves.end(), [](const Polyline& a, const Polyline& b) {
-    return a.x.front() < b.x.front();
-  });
+  std::sort(curves.begin(), curves.end(),
+            [](const Polyline& a, const Polyline& b) { return a.x.front() < b.x.front(); });
   // Curves that do not meet were joined by a straight line, silently: a gap is an error in the
   // model (tolerance: 1e-6 of the bed's length, for CAD round-off).
   double x_lo = curves.front().x.front(), x_hi = x_lo;
@@ -154,9 +154,9 @@ BedProfile lower_envelope(const std::vector<Polyline>& curves, const std::string
   std::vector<double> xs;
   for (const auto& c : curves) xs.insert(xs.end(), c.x.begin(), c.x.end());
   std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end(),
-                       [](double a, double b) { return std::abs(a - b) < 1e-12; }),
-           xs.end());
+  xs.erase(
+      std::unique(xs.begin(), xs.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+      xs.end());
   BedProfile out;
   for (double x : xs) {
     double lowest = std::numeric_limits<double>::infinity();
@@ -184,6 +184,9 @@ BedProfile read_cad_bed(const std::filesystem::path& file, const std::string& gr
                         double sample_spacing) {
   const std::string name = file.string();
   if (!(sample_spacing > 0)) throw InputError(name + ": CAD sample spacing must be positive");
+  auto ext = file.extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".geo") check_geo_script(file);
   GmshSession session;
   // gmsh reports errors by throwing values that are not always std::exception.
   try {
@@ -223,8 +226,8 @@ BedProfile read_cad_bed(const std::filesystem::path& file, const std::string& gr
   if (!grouped && !other_groups.empty()) {
     std::string names;
     for (const auto& n : other_groups) names += (names.empty() ? "\"" : ", \"") + n + "\"";
-    throw InputError(name + ": the model's physical curves are " + names + ", none is \"" +
-                     group + "\" (geometry.bottom_group); name the bed's curves \"" + group +
+    throw InputError(name + ": the model's physical curves are " + names + ", none is \"" + group +
+                     "\" (geometry.bottom_group); name the bed's curves \"" + group +
                      "\" or set geometry.bottom_group");
   }
   curves.erase(std::remove_if(curves.begin(), curves.end(),

@@ -258,7 +258,8 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
     throw InputError(c.source.string() + ": particles.dx = " + format_real(dx) +
                      " leaves no fluid particle in the water regions");
   for (std::size_t i = 0; i < seeded.particles.size(); ++i)
-    if (seeded.particles.kind[i] == static_cast<int>(ParticleKind::fluid)) r.seeded_volume += seeded.particles.volume[i];
+    if (seeded.particles.kind[i] == static_cast<int>(ParticleKind::fluid))
+      r.seeded_volume += seeded.particles.volume[i];
   // The lattice holds the regions to within about half a spacing around their outline; more than
   // that is water the case describes but the solver will not have (a region thinner than the
   // spacing, or cut by the domain), and nothing else would say so.
@@ -267,8 +268,8 @@ PreprocessResult preprocess(const std::filesystem::path& case_file,
     os << std::setprecision(3) << "the " << seeded.particles.count(ParticleKind::fluid)
        << " fluid particles hold " << r.seeded_volume << " m2 of water, "
        << 100 * (r.seeded_volume - r.water_area) / r.water_area << " % of the " << r.water_area
-       << " m2 the water regions describe; the regions are not resolved by particles.dx = "
-       << dx << " (lower it" << (c.particles.fit_surface ? "" : ", or set particles.fit_surface")
+       << " m2 the water regions describe; the regions are not resolved by particles.dx = " << dx
+       << " (lower it" << (c.particles.fit_surface ? "" : ", or set particles.fit_surface")
        << ") or lie partly outside the domain";
     r.warnings.push_back(os.str());
   }

@@ -1,8 +1,7 @@
+#include <gmsh.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include <gmsh.h>
 
 #include "bed_profile.hpp"
 #include "bed_smoothing.hpp"
@@ -87,8 +86,7 @@ TEST(BedTable, NeedsTwoPoints) {
 
 TEST(BedTable, OverhangNamesTheFirstOffendingPoint) {
   const auto msg = error_of("bed.csv", "0,0\n1,0.1\n0.9,0.3\n2,0\n");
-  EXPECT_NE(msg.find("bed.csv:3: the bed is not a function of x (an overhang)"),
-            std::string::npos)
+  EXPECT_NE(msg.find("bed.csv:3: the bed is not a function of x (an overhang)"), std::string::npos)
       << msg;
   const auto vertical = error_of("bed.csv", "0,0\n1,0.1\n1,0.3\n2,0\n");
   EXPECT_NE(vertical.find("bed.csv:3: the bed is not a function of x (a vertical segment)"),
@@ -198,11 +196,11 @@ TEST(BedCad, MeshAndOpenCascadeFilesGiveTheSameBed) {
   testing::TempDir dir;
   const auto csv = read_bed_profile(dir.write("bed.csv", sill_csv), "bottom", 0.01);
   const auto geo = dir.write("bed.geo", sill_geo("Physical Curve(\"bottom\") = {1, 2, 3, 4};\n"));
-  const auto occ = dir.write(
-      "occ.geo",
-      "SetFactory(\"OpenCASCADE\");\nPoint(1) = {0, 0, 0};\nPoint(2) = {2.5, 0, 0};\n"
-      "Point(3) = {3, 0.4, 0};\nPoint(4) = {3.5, 0, 0};\nPoint(5) = {6, 0, 0};\n"
-      "Line(1) = {1, 2};\nLine(2) = {2, 3};\nLine(3) = {3, 4};\nLine(4) = {4, 5};\n");
+  const auto occ =
+      dir.write("occ.geo",
+                "SetFactory(\"OpenCASCADE\");\nPoint(1) = {0, 0, 0};\nPoint(2) = {2.5, 0, 0};\n"
+                "Point(3) = {3, 0.4, 0};\nPoint(4) = {3.5, 0, 0};\nPoint(5) = {6, 0, 0};\n"
+                "Line(1) = {1, 2};\nLine(2) = {2, 3};\nLine(3) = {3, 4};\nLine(4) = {4, 5};\n");
   gmsh::initialize(0, nullptr, false);
   gmsh::option::setNumber("General.Terminal", 0);
   gmsh::open(geo.string());
@@ -222,6 +220,60 @@ TEST(BedCad, UnreadableModelIsAClearError) {
   const auto msg = error_of("bad.geo", "Point(1) = {0, 0, 0;\nthis is not gmsh\n");
   EXPECT_NE(msg.find("bad.geo"), std::string::npos) << msg;
   EXPECT_FALSE(msg.empty());
+}
+
+// A .geo is a script gmsh runs. One that includes itself was followed until gmsh ran out of
+// file handles ("Unable to open file", 1.8 s; D15 of the adversarial round two), and one with a
+// SystemCall ran its command when the case was preprocessed.
+TEST(BedCad, AnIncludeCycleIsNamedWithItsFileAndLine) {
+  testing::TempDir dir;
+  dir.write("a.geo", "// the sill, in two files\nInclude \"b.geo\";\n");
+  dir.write("b.geo", sill_geo("") + "Include \"a.geo\";\n");
+  try {
+    read_bed_profile(dir.path() / "a.geo", "bottom", 0.01);
+    FAIL() << "an Include cycle was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("b.geo:15: Include \"a.geo\" makes a cycle (a.geo -> "
+                                         "b.geo -> a.geo)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NE(error_of("self.geo", "Include \"self.geo\";\n").find("self.geo:1: Include"),
+            std::string::npos);
+  EXPECT_NE(error_of("m.geo", "Include \"missing.geo\";\n")
+                .find("m.geo:1: Include \"missing.geo\": no such file"),
+            std::string::npos);
+}
+
+TEST(BedCad, AModelInSeveralFilesIsRead) {
+  testing::TempDir dir;
+  dir.write("parts/points.geo", "Point(1) = {0, 0, 0};\nPoint(2) = {2.5, 0, 0};\n");
+  dir.write("parts/more.geo",
+            "Include \"points.geo\"; /* Include \"more.geo\" */\nPoint(3) = {3, 0.4, 0};\n");
+  const auto main = dir.write(
+      "bed.geo",
+      "Include \"parts/more.geo\";\nPrintf(\"the sill > %g m\", 0.4);\nPoint(4) = {3.5, 0, 0};\n"
+      "Point(5) = {6, 0, 0};\nLine(1) = {1, 2};\nLine(2) = {2, 3};\nLine(3) = {3, 4};\n"
+      "Line(4) = {4, 5};\n");
+  const auto csv = read_bed_profile(dir.write("bed.csv", sill_csv), "bottom", 0.01);
+  expect_same_bed(csv, read_bed_profile(main, "bottom", 0.01), 0.2);
+}
+
+TEST(BedCad, StatementsThatActOutsideTheModelAreRefusedBeforeGmshRunsThem) {
+  testing::TempDir dir;
+  const auto marker = dir.path() / "ran";
+  const std::string bed = sill_geo("");
+  for (const std::string statement :
+       {"SystemCall \"touch " + marker.string() + "\";", "Save \"" + marker.string() + "\";",
+        "Printf(\"x\") > \"" + marker.string() + "\";", std::string("Exit;")}) {
+    SCOPED_TRACE(statement);
+    const auto msg = error_of("bed.geo", "Point(9) = {9, 9, 0};\n" + statement + "\n" + bed);
+    EXPECT_NE(msg.find("bed.geo:2: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("bfsph reads a bed model only: remove it"), std::string::npos) << msg;
+    EXPECT_FALSE(std::filesystem::exists(marker));
+  }
+  // In a comment or a string it is text, not a statement.
+  EXPECT_EQ(error_of("bed.geo", "// SystemCall \"rm\";\nPrintf(\"Exit\");\n" + bed), "");
 }
 
 }  // namespace

@@ -225,10 +225,11 @@ TEST(PreprocessCommand, WaterTheParticlesDoNotHoldIsAWarning) {
   text.replace(text.find("dx = 0.05\n"), 10, "dx = 0.05\nfit_surface = false\n");
   const auto thin = run_preprocess(dir.write("thin.toml", text), dir.path() / "thin");
   ASSERT_EQ(thin.status, 0) << thin.output;
-  EXPECT_NE(thin.output.find("warning: the 10 fluid particles hold 0.025 m2 of water, -28.6 % of "
-                             "the 0.035 m2 the water regions describe; the regions are not resolved by "
-                             "particles.dx = 0.05 (lower it, or set particles.fit_surface)"),
-            std::string::npos)
+  EXPECT_NE(
+      thin.output.find("warning: the 10 fluid particles hold 0.025 m2 of water, -28.6 % of "
+                       "the 0.035 m2 the water regions describe; the regions are not resolved by "
+                       "particles.dx = 0.05 (lower it, or set particles.fit_surface)"),
+      std::string::npos)
       << thin.output;
 }
 

@@ -127,7 +127,9 @@ bool gnuplot_available() {
 void plot_gauge(const fs::path& dir, const std::string& gauge, double x, const Series& vol,
                 const Series& top, const std::vector<LabelledSeries>& measured) {
   std::ostringstream axes;
-  axes << "set title " << gp_text("gauge " + gauge + " (x = " + std::to_string(x) + " m)") << "\n"
+  // noenhanced: in gnuplot's enhanced text a gauge named G3_bar is titled G3 with "bar" below.
+  axes << "set title " << gp_text("gauge " + gauge + " (x = " + std::to_string(x) + " m)")
+       << " noenhanced\n"
        << "set xlabel \"t [s]\"\nset ylabel \"depth above the bed [m]\"\n";
   plot_series(dir, "gauge_" + gauge, "Water depth at gauge " + gauge, axes.str(),
               {{"bfsph (vol)", "", vol}, {"bfsph (top)", "_top", top}}, measured, "t_s depth_m");

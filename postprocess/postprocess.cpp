@@ -335,8 +335,9 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
 
   // 1. ParaView files and the per-snapshot measurements, in one pass over the snapshots.
   const auto h = process_snapshots(in, out);
-  write_pvd(out / "particles.pvd", h.pvd);
+  // The bed first: the collection names it.
   write_bottom_vtp(out / "vtk" / "bottom.vtp", in.case_data.samples.x, in.case_data.samples.h);
+  write_pvd(out / "particles.pvd", h.pvd, "vtk/bottom.vtp");
   log << "  " << h.times.size() << " snapshots: " << h.vtu_written << " .vtu written, "
       << h.vtu_up_to_date << " up to date\n";
 

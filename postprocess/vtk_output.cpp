@@ -61,7 +61,7 @@ void write_bottom_vtp(const fs::path& vtp, std::span<const double> x, std::span<
       vtp, [&](const fs::path& tmp) { write_vtk_xml<vtkXMLPolyDataWriter>(tmp, bed, "the bed"); });
 }
 
-void write_pvd(const fs::path& pvd, const std::vector<PvdEntry>& entries) {
+void write_pvd(const fs::path& pvd, const std::vector<PvdEntry>& entries, const std::string& bed) {
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -71,6 +71,9 @@ void write_pvd(const fs::path& pvd, const std::vector<PvdEntry>& entries) {
     std::snprintf(time, sizeof time, "%.9g", e.time);
     xml << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << e.file
         << "\"/>\n";
+    if (!bed.empty())
+      xml << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"1\" file=\"" << bed
+          << "\"/>\n";
   }
   xml << "  </Collection>\n</VTKFile>\n";
   write_text_atomically(pvd, xml.str());

@@ -33,6 +33,9 @@ struct PvdEntry {
   double time;
   std::string file;  // relative to the .pvd
 };
-void write_pvd(const std::filesystem::path& pvd, const std::vector<PvdEntry>& entries);
+// The particles at each time as part 0 and `bed` (relative to the .pvd; empty: none) as part 1 at
+// every time, so that ParaView opens the flow and the bed together.
+void write_pvd(const std::filesystem::path& pvd, const std::vector<PvdEntry>& entries,
+               const std::string& bed = "");
 
 }  // namespace bfsph::post

@@ -75,6 +75,10 @@ void check_vtk(const fs::path& out) {
     std::ostringstream time;
     time << "timestep=\"" << s.time << "\"";
     EXPECT_NE(pvd.find(time.str()), std::string::npos) << pvd;
+    // The bed is part 1 at every time, so ParaView shows it with the particles.
+    EXPECT_NE(pvd.find(time.str() + " group=\"\" part=\"1\" file=\"vtk/bottom.vtp\""),
+              std::string::npos)
+        << pvd;
 
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(vtu.c_str());
@@ -163,6 +167,13 @@ void check_plots(const fs::path& out) {
     // Whole: the trailer the postprocess checks before renaming a picture into place.
     EXPECT_EQ(png.substr(png.size() - 8), std::string("IEND\xae\x42\x60\x82", 8)) << name;
     EXPECT_TRUE(fs::exists(plots / (name + ".gp"))) << name;
+    // Names are text: "G_flat" must not print "G" with "flat" as a subscript.
+    std::istringstream script(testing::read_file_bytes(plots / (name + ".gp")));
+    for (std::string line; std::getline(script, line);) {
+      if (line.find("title \"") != std::string::npos && line.find("_") != std::string::npos) {
+        EXPECT_NE(line.find("noenhanced"), std::string::npos) << name << ": " << line;
+      }
+    }
     EXPECT_TRUE(fs::exists(plots / (name + ".dat"))) << name;
   }
   EXPECT_TRUE(fs::exists(plots / "gauge_G_flat_ref0.dat"));

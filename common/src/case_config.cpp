@@ -548,7 +548,13 @@ void apply_override(toml::value& root, const std::string& assignment) {
   try {
     parsed = toml::parse(in, source);
   } catch (const toml::exception& e) {
-    throw InputError(source + ": the value is not valid TOML");
+    // A bare word is the usual slip: the shell took the quotes of ppe.solver="umfpack".
+    const std::string value = trim(assignment.substr(eq + 1));
+    const bool word = !value.empty() && value.find_first_of("\"'[]{}=, ") == std::string::npos;
+    throw InputError(source + ": the value is not valid TOML" +
+                     (word ? "; a string needs quotes that the shell keeps: --set '" + section +
+                                 "." + key + "=\"" + value + "\"'"
+                           : std::string()));
   }
   auto& table = root.as_table();
   if (!table.count(section)) table[section] = toml::table{};

@@ -129,6 +129,13 @@ TEST(CaseConfig, ValuesThatWereAcceptedWithoutAWord) {
   e = error_with({"particles.dx=0.1\n[physics]\nrho=2000"});
   EXPECT_NE(e.find("--set particles.dx=0.1...: the value spans several lines"), std::string::npos)
       << e;
+  // The shell ate the quotes: the message said only "not valid TOML".
+  e = error_with({"ppe.solver=umfpack"});
+  EXPECT_NE(e.find("--set ppe.solver=umfpack: the value is not valid TOML; a string needs quotes "
+                   "that the shell keeps: --set 'ppe.solver=\"umfpack\"'"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(error_with({"ppe.solver=[1,"}).find("quotes"), std::string::npos);
   // Blanks around the key are not part of it.
   EXPECT_EQ(error_with({"particles.dx = 0.1"}), "");
   EXPECT_EQ(error_with({" particles.dx=0.1"}), "");

@@ -149,26 +149,42 @@ BedProfile chain(std::vector<Polyline> curves, const std::string& file) {
   return out;
 }
 
-// For a model without a `bottom` group: the lowest curve point above each x.
+// For a model without a `bottom` group: the lowest curve point above each x. A sweep over x with
+// the segments that span it: testing every segment at every x took hours for a model of a few
+// curves sampled finely (6 curves of 2e6 samples: ~1e13 tests).
 BedProfile lower_envelope(const std::vector<Polyline>& curves, const std::string& file) {
+  constexpr double eps = 1e-12;
+  struct Segment {
+    double lo, hi, xa, ya, xb, yb;
+  };
+  std::vector<Segment> segments;
   std::vector<double> xs;
-  for (const auto& c : curves) xs.insert(xs.end(), c.x.begin(), c.x.end());
+  for (const auto& c : curves) {
+    xs.insert(xs.end(), c.x.begin(), c.x.end());
+    for (std::size_t k = 0; k + 1 < c.x.size(); ++k)
+      segments.push_back({std::min(c.x[k], c.x[k + 1]), std::max(c.x[k], c.x[k + 1]), c.x[k],
+                          c.y[k], c.x[k + 1], c.y[k + 1]});
+  }
   std::sort(xs.begin(), xs.end());
   xs.erase(
-      std::unique(xs.begin(), xs.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+      std::unique(xs.begin(), xs.end(), [](double a, double b) { return std::abs(a - b) < eps; }),
       xs.end());
+  std::sort(segments.begin(), segments.end(),
+            [](const Segment& a, const Segment& b) { return a.lo < b.lo; });
   BedProfile out;
+  std::vector<Segment> active;
+  std::size_t next = 0;
   for (double x : xs) {
+    while (next < segments.size() && segments[next].lo - eps <= x)
+      active.push_back(segments[next++]);
+    std::erase_if(active, [x](const Segment& g) { return g.hi + eps < x; });
     double lowest = std::numeric_limits<double>::infinity();
-    for (const auto& c : curves)
-      for (std::size_t k = 0; k + 1 < c.x.size(); ++k) {
-        const double a = c.x[k], b = c.x[k + 1];
-        if (x < std::min(a, b) - 1e-12 || x > std::max(a, b) + 1e-12) continue;
-        if (std::abs(b - a) < 1e-12)
-          lowest = std::min({lowest, c.y[k], c.y[k + 1]});
-        else
-          lowest = std::min(lowest, c.y[k] + (c.y[k + 1] - c.y[k]) * (x - a) / (b - a));
-      }
+    for (const auto& g : active) {
+      if (std::abs(g.xb - g.xa) < eps)
+        lowest = std::min({lowest, g.ya, g.yb});
+      else
+        lowest = std::min(lowest, g.ya + (g.yb - g.ya) * (x - g.xa) / (g.xb - g.xa));
+    }
     if (std::isfinite(lowest)) {
       out.x.push_back(x);
       out.z.push_back(lowest);

@@ -9,7 +9,8 @@
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make alpha-sweep          ppe.alpha over still water and a coarse dam break -> reports/alpha_sweep.md
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
-#   make fuzz [FUZZ_SECONDS=60]   libFuzzer on the case-file and bed-table parsers (clang; not in test)
+#   make fuzz [FUZZ_SECONDS=60 FUZZ_TARGETS=]   libFuzzer on the case file and --set, the bed
+#                             tables, CAD beds and the HDF5 readers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
 #   make hard-cases           the hard cases of issue #7 (opt-in, long) -> reports/hard_cases.md
 #   make peer-cadam [PEER_BED=smooth|staircase PEER_TEND=<s> PEER_OUT=<dir>]   the PySPH peer on
@@ -85,8 +86,9 @@ swe-reference:
 
 # Opt-in, never part of `make test`: a separate clang++ build in build-fuzz/ (tests/fuzz/).
 FUZZ_SECONDS ?= 60
-fuzz: deps
-	@bash scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS) $(JOBS)
+FUZZ_TARGETS ?=
+fuzz: build
+	@bash scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS) $(JOBS) $(BIN) $(FUZZ_TARGETS)
 
 # The validation report of whatever is in runs/ (no build needed: reads the run folders).
 report:

@@ -2,7 +2,7 @@
 # A project of its own, built with clang++ -fsanitize=fuzzer,address,undefined from the few sources
 # each parser needs, so the instrumented build does not drag in CGAL, VTK and the solver.
 cmake_minimum_required(VERSION 3.25)
-project(bfsph_fuzz LANGUAGES CXX)
+project(bfsph_fuzz LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,12 +24,34 @@ target_include_directories(fuzz_case_config PRIVATE ${root}/common/include ${TOM
 
 # bed_profile_table.cpp also holds read_bed_profile, which calls the CAD reader: link it and gmsh.
 add_executable(fuzz_bed_profile_table fuzz_bed_profile_table.cpp
-  ${root}/preprocess/bed_profile_table.cpp ${root}/preprocess/bed_profile_cad.cpp)
+  ${root}/preprocess/bed_profile_table.cpp ${root}/preprocess/bed_profile_cad.cpp
+  ${root}/preprocess/geo_script_check.cpp)
 target_include_directories(fuzz_bed_profile_table PRIVATE ${root}/preprocess ${root}/common/include)
 target_include_directories(fuzz_bed_profile_table SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(fuzz_bed_profile_table PRIVATE ${GMSH_LIBRARY})
 
-foreach(t fuzz_case_config fuzz_bed_profile_table)
+# The CAD bed import: models that gmsh builds from the input (gmsh itself is not instrumented).
+add_executable(fuzz_bed_profile_cad fuzz_bed_profile_cad.cpp
+  ${root}/preprocess/bed_profile_table.cpp ${root}/preprocess/bed_profile_cad.cpp
+  ${root}/preprocess/geo_script_check.cpp)
+target_include_directories(fuzz_bed_profile_cad PRIVATE ${root}/preprocess ${root}/common/include)
+target_include_directories(fuzz_bed_profile_cad SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(fuzz_bed_profile_cad PRIVATE ${GMSH_LIBRARY})
+
+# The HDF5 readers: the common file layer and the solver's run files, with the HDF5 and Eigen they use.
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_executable(fuzz_h5_readers fuzz_h5_readers.cpp
+  ${root}/common/src/case_config.cpp ${root}/common/src/bottom_spline.cpp
+  ${root}/common/src/h5_file.cpp ${root}/common/src/atomic_file.cpp
+  ${root}/common/src/case_file.cpp ${root}/common/src/particles_h5.cpp
+  ${root}/solver/io/run_files.cpp ${root}/solver/io/timestamp.cpp)
+target_include_directories(fuzz_h5_readers PRIVATE ${root}/common/include ${root}/solver
+  ${TOML11_INCLUDE_DIR})
+target_include_directories(fuzz_h5_readers SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(fuzz_h5_readers PRIVATE ${HDF5_C_LIBRARIES} Eigen3::Eigen)
+
+foreach(t fuzz_case_config fuzz_bed_profile_table fuzz_bed_profile_cad fuzz_h5_readers)
   target_compile_options(${t} PRIVATE ${fuzz_flags})
   target_link_options(${t} PRIVATE ${fuzz_flags})
 endforeach()

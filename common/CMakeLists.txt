@@ -17,3 +17,15 @@ add_library(bfsph_vtk STATIC src/vtk_particles.cpp)
 target_include_directories(bfsph_vtk PUBLIC include)
 target_link_libraries(bfsph_vtk PUBLIC ${VTK_LIBRARIES})
 target_compile_options(bfsph_vtk PRIVATE ${BFSPH_WARNINGS})
+
+# The version and commit, regenerated at every build (the file changes only with them).
+set(version_source ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(bfsph_version_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${version_source} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${version_source}
+  COMMENT "bfsph version and commit")
+add_library(bfsph_version STATIC ${version_source})
+add_dependencies(bfsph_version bfsph_version_source)
+target_include_directories(bfsph_version PUBLIC include)
+target_link_libraries(bfsph_common PUBLIC bfsph_version)

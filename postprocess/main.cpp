@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "bfsph/error.hpp"
+#include "bfsph/version.hpp"
 #include "postprocess.hpp"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
           "TIME >= 0"));
   app.add_flag("--no-plots", no_plots, "skip the gnuplot plots");
   // One line, like every other error of the command (CLI11's default adds a second).
+  app.set_version_flag("--version", bfsph::version_line("bfsph-postprocess"));
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "error: " + std::string(e.what()) + " (see --help)\n";
   });

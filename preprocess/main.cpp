@@ -9,6 +9,7 @@
 #include "bfsph/case_config.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/folder_lock.hpp"
+#include "bfsph/version.hpp"
 #include "preprocess.hpp"
 
 namespace {
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
                  "print a bed file's x_min, x_max, z_min, z_max and point count, then exit");
   app.add_option("--bed-group", bed_group, "with --print-bed-extent: the CAD physical group")
       ->capture_default_str();
+  app.set_version_flag("--version", bfsph::version_line("bfsph-preprocess"));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

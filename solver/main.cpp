@@ -10,6 +10,7 @@
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/folder_lock.hpp"
+#include "bfsph/version.hpp"
 #include "io/run_files.hpp"
 #include "io/signals.hpp"
 #include "solver.hpp"
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
       ->check(at_least_one());
   app.add_flag("--quiet", options.quiet, "no progress line and no timing table");
   // One line, like every other error of the command (CLI11's default adds a second).
+  app.set_version_flag("--version", bfsph::version_line("bfsph-solve"));
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "error: " + std::string(e.what()) + " (see --help)\n";
   });

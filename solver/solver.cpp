@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "bfsph/error.hpp"
+#include "bfsph/version.hpp"
 #include "io/peak_memory.hpp"
 #include "io/signals.hpp"
 #include "operators/adjoint_divergence.hpp"
@@ -233,7 +234,7 @@ RunOutcome Solver::time_loop() {
   log_.line(std::string(options_.restart ? "restart" : "start") +
             " at t = " + std::to_string(state_.time) + " s, step " + std::to_string(state_.step) +
             ", " + std::to_string(state_.particles.size()) + " particles, " +
-            std::to_string(omp_get_max_threads()) + " threads");
+            std::to_string(omp_get_max_threads()) + " threads, " + version_line("bfsph-solve"));
   timers_.start_steps();
   while (state_.time < end - 1e-12 * std::max(1.0, end)) {
     remember_restart_point();

@@ -12,6 +12,7 @@
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
 #include "bfsph/particles_h5.hpp"
+#include "bfsph/version.hpp"
 #include "io/timestamp.hpp"
 
 namespace bfsph::solver {
@@ -86,6 +87,7 @@ struct RunStart {
   double dx = 0;
   std::int64_t threads = 0;
   std::string started;
+  std::string code_version, code_commit;  // of the bfsph-solve that started the run
   std::string resolved_toml;
   std::vector<double> bottom_x, bottom_h, bottom_dh, bottom_d2h;
   std::vector<double> knots, values, moments;
@@ -100,6 +102,8 @@ void write_start(H5File& file, const RunStart& s) {
   file.set_attribute("/", "dx", s.dx);
   file.set_attribute("/", "threads", s.threads);
   file.set_attribute("/", "started", s.started);
+  file.set_attribute("/", "bfsph_version", s.code_version);
+  file.set_attribute("/", "bfsph_commit", s.code_commit);
   file.set_attribute("/", "run_identity", s.run_identity);
   file.write_text("/case", s.resolved_toml);
   file.write("/bottom/x", s.bottom_x);
@@ -123,6 +127,11 @@ RunStart read_start(const H5File& file) {
   s.dx = file.attribute_double("/", "dx");
   s.threads = file.attribute_int("/", "threads");
   s.started = file.attribute_text("/", "started");
+  // Not in a run.h5 written before the commit was recorded.
+  if (file.has_attribute("/", "bfsph_commit")) {
+    s.code_version = file.attribute_text("/", "bfsph_version");
+    s.code_commit = file.attribute_text("/", "bfsph_commit");
+  }
   s.run_identity = stored_run_identity(file);
   s.resolved_toml = file.read_text("/case");
   s.bottom_x = file.read_doubles("/bottom/x");
@@ -176,6 +185,8 @@ void write_run_file(const fs::path& out_dir, const CaseData& case_data,
   s.dx = case_data.dx;
   s.threads = threads;
   s.started = utc_timestamp();
+  s.code_version = version();
+  s.code_commit = commit();
   s.resolved_toml = resolved_toml;
   s.bottom_x = case_data.samples.x;
   s.bottom_h = case_data.samples.h;

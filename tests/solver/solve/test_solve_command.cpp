@@ -301,6 +301,17 @@ TEST(SolveCommand, ShortFlatDamBreakMovesItsFront) {
       ASSERT_GT(s.zeta[i], 0.0) << "t = " << s.time << " id " << s.id[i];
     }
   expect_no_temporary_files(out);
+  // What produced the run: the version and commit --version prints, in run.h5 and solve.log.
+  const auto version = testing::run_command(std::string(BFSPH_SOLVE) + " --version");
+  ASSERT_EQ(version.status, 0) << version.output;
+  const auto file = H5File::open_read(run_file_path(out));
+  const auto commit = file.attribute_text("/", "bfsph_commit");
+  EXPECT_TRUE(std::regex_match(commit, std::regex("[0-9a-f]{40}(-dirty)?|unknown"))) << commit;
+  EXPECT_EQ(version.output, "bfsph-solve " + file.attribute_text("/", "bfsph_version") +
+                                " (commit " + commit + ")\n");
+  EXPECT_NE(solve_log(out).find("bfsph-solve " + file.attribute_text("/", "bfsph_version") +
+                                " (commit " + commit + ")"),
+            std::string::npos);
 }
 
 // ---- 3. restart reproduces an uninterrupted run ------------------------------------------------

@@ -41,7 +41,13 @@ target_link_libraries(fuzz_bed_profile_cad PRIVATE ${GMSH_LIBRARY})
 # The HDF5 readers: the common file layer and the solver's run files, with the HDF5 and Eigen they use.
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-add_executable(fuzz_h5_readers fuzz_h5_readers.cpp
+# run.h5 records the version and commit (cmake/write_version.cmake, as in the main build).
+set(version_source ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(fuzz_version_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${root} -DVERSION=fuzz -DOUT=${version_source}
+          -P ${root}/cmake/write_version.cmake
+  BYPRODUCTS ${version_source})
+add_executable(fuzz_h5_readers fuzz_h5_readers.cpp ${version_source}
   ${root}/common/src/case_config.cpp ${root}/common/src/bottom_spline.cpp
   ${root}/common/src/h5_file.cpp ${root}/common/src/atomic_file.cpp
   ${root}/common/src/case_file.cpp ${root}/common/src/particles_h5.cpp
@@ -50,6 +56,7 @@ target_include_directories(fuzz_h5_readers PRIVATE ${root}/common/include ${root
   ${TOML11_INCLUDE_DIR})
 target_include_directories(fuzz_h5_readers SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fuzz_h5_readers PRIVATE ${HDF5_C_LIBRARIES} Eigen3::Eigen)
+add_dependencies(fuzz_h5_readers fuzz_version_source)
 
 foreach(t fuzz_case_config fuzz_bed_profile_table fuzz_bed_profile_cad fuzz_h5_readers)
   target_compile_options(${t} PRIVATE ${fuzz_flags})

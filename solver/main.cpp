@@ -1,7 +1,10 @@
 // bfsph-solve OUT [--threads N] [--restart] [--max-steps N]
+#include <sched.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -32,10 +35,20 @@ CLI::Validator at_least_one() {
       "INT >= 1");
 }
 
+// The cores this process may run on (its affinity mask: taskset, a container's or a batch job's
+// CPU set), not the machine's: OpenMP's default of every core oversubscribed a job given two of
+// them.
+unsigned available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 // --threads 100000 crashed in OpenMP (thread creation failed) and 30000 on 2 cores ran 10^4
 // times slower without a word: at most 4 threads per core.
 unsigned max_threads() {
-  return 4 * std::max(1u, std::thread::hardware_concurrency());
+  return 4 * available_cores();
 }
 
 CLI::Validator thread_count() {
@@ -58,7 +71,9 @@ int main(int argc, char** argv) {
   bfsph::solver::SolveOptions options;
   std::string out_dir;
   app.add_option("out", out_dir, "folder written by bfsph-preprocess (holds case.h5)")->required();
-  app.add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
+  app.add_option("--threads", options.threads,
+                 "OpenMP threads (default: one per core available to the process, " +
+                     std::to_string(available_cores()) + " here)")
       ->check(at_least_one())
       ->check(thread_count());
   app.add_flag("--restart", options.restart, "continue from OUT/checkpoint.h5");
@@ -79,6 +94,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   options.out_dir = out_dir;
+  // OMP_NUM_THREADS, where a user or a batch script set it, has the last word over the default.
+  if (options.threads == 0 && !std::getenv("OMP_NUM_THREADS"))
+    options.threads = static_cast<int>(available_cores());
   try {
     if (!std::filesystem::is_directory(options.out_dir))
       throw bfsph::InputError(

@@ -314,6 +314,17 @@ TEST(SolveCommand, ShortFlatDamBreakMovesItsFront) {
             std::string::npos);
 }
 
+// OpenMP's default was every core of the machine: a batch job given one core ran two threads on it.
+TEST(SolveCommand, ThreadsDefaultToTheCoresTheProcessMayRunOn) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(preprocess(library_case("dam_break_flat"), out, small_dam_break).status, 0);
+  const auto r = run_command("taskset -c 0 " + std::string(BFSPH_SOLVE) + " " + quoted(out) +
+                             " --quiet --max-steps 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(H5File::open_read(run_file_path(out)).attribute_int("/", "threads"), 1);
+}
+
 // ---- 3. restart reproduces an uninterrupted run ------------------------------------------------
 
 void expect_same_state(const SolverState& a, const SolverState& b) {

@@ -7,6 +7,7 @@ particle count. Prints one line per snapshot (every `every`) and a verdict line:
 The solver checks the same E every step (guard.energy_gain) and logs it in solve.log; this reads
 it back from the snapshots, for any run.
 Usage: conservation.py OUT [every=10]"""
+import argparse
 import re
 import sys
 
@@ -45,8 +46,14 @@ def energy_history(out):
 
 
 def main():
-    out = sys.argv[1]
-    every = int(sys.argv[2]) if len(sys.argv) > 2 else 10
+    parser = argparse.ArgumentParser(description=__doc__.split("\nUsage")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", metavar="OUT", help="run folder (case.h5 and snapshots/)")
+    parser.add_argument("every", metavar="EVERY", nargs="?", type=int, default=10,
+                        help="print every EVERY-th snapshot, and always the last (default 10); "
+                             "the verdict is over all of them")
+    args = parser.parse_args()
+    out, every = args.out, args.every
     rows = energy_history(out)
     if not rows:
         sys.exit(f"conservation: no snapshots in {out}/snapshots")

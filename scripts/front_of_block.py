@@ -3,21 +3,38 @@
 sill crest, with a pool already beyond it): per run, the first snapshot time at which a particle
 that started behind X0 lies at or beyond X, in the bed-following coordinate xi.
 Usage: front_of_block.py OUT X0 X"""
+import argparse
 import sys
+
 import h5py, numpy as np
 
 from snapshots import snapshot_files
 
-out, x0, x = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
-files = snapshot_files(out)
-if not files:
-    sys.exit(f"front_of_block: no snapshots in {out}/snapshots")
-with h5py.File(files[0], "r") as s:
-    behind = set(s["id"][:][s["xi"][:] < x0].tolist())
-for f in files:
-    with h5py.File(f, "r") as s:
-        mask = np.isin(s["id"][:], list(behind))
-        if mask.any() and s["xi"][:][mask].max() >= x:
-            print(f"{s.attrs['time']:.3f}")
-            sys.exit(0)
-print("never")
+
+def main():
+    parser = argparse.ArgumentParser(
+        description=__doc__.split("\nUsage")[0],
+        epilog="Prints that time [s], or 'never'.",
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", metavar="OUT", help="run folder (snapshots/)")
+    parser.add_argument("x0", metavar="X0", type=float,
+                        help="the block: particles with xi < X0 in the first snapshot [m]")
+    parser.add_argument("x", metavar="X", type=float, help="the position to reach, in xi [m]")
+    args = parser.parse_args()
+    out, x0, x = args.out, args.x0, args.x
+    files = snapshot_files(out)
+    if not files:
+        sys.exit(f"front_of_block: no snapshots in {out}/snapshots")
+    with h5py.File(files[0], "r") as s:
+        behind = set(s["id"][:][s["xi"][:] < x0].tolist())
+    for f in files:
+        with h5py.File(f, "r") as s:
+            mask = np.isin(s["id"][:], list(behind))
+            if mask.any() and s["xi"][:][mask].max() >= x:
+                print(f"{s.attrs['time']:.3f}")
+                sys.exit(0)
+    print("never")
+
+
+if __name__ == "__main__":
+    main()

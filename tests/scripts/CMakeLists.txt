@@ -25,3 +25,6 @@ set_tests_properties(scripts.reference_spread PROPERTIES TIMEOUT 60)
 add_test(NAME scripts.peer_cadam
   COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_peer_cadam.py)
 set_tests_properties(scripts.peer_cadam PROPERTIES TIMEOUT 60)
+add_test(NAME scripts.script_help
+  COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_script_help.py)
+set_tests_properties(scripts.script_help PROPERTIES TIMEOUT 300)

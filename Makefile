@@ -1,10 +1,13 @@
 # bfsph — top-level pipeline. `make demo` first; `make test` is what CI runs.
+#   make help                 this list
 #   make deps                 install the Debian packages bfsph needs (idempotent)
+#   make configure            configure a Release build in build/ (cmake)
 #   make build                configure and build Release into build/
 #   make test                 deps + build + every unit and regression test (ctest)
 #   make demo                 the seed's case, coarse and short, through all three stages
-#   make case NAME=<case> [DX=<m>] [TEND=<s>] [TAG=<t> SET='k=v ...']   one case into runs/<case>-<dx>/
-#   make cases [TEND=<s>] [RUNS=<n>]   every run of every case's validation.runs (else its own
+#   make case NAME=<case> [DX=<m>] [TEND=<s>] [TAG=<t> SET='k=v ...'] [THREADS=<n>]   one case
+#                             into runs/<case>-<dx>[-t<end>][-<tag>]/ (SET needs a TAG: its folder)
+#   make cases [TEND=<s>] [RUNS=<n>] [THREADS=<n>]   every run of every case's validation.runs (else its own
 #                             dx); RUNS=2 runs two at once, one thread each (logs in runs/batch-logs/)
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make alpha-sweep          ppe.alpha over still water and a coarse dam break -> reports/alpha_sweep.md
@@ -12,16 +15,25 @@
 #   make fuzz [FUZZ_SECONDS=60 FUZZ_TARGETS=]   libFuzzer on the case file and --set, the bed
 #                             tables, CAD beds and the HDF5 readers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
-#   make hard-cases           the hard cases of issue #7 (opt-in, long) -> reports/hard_cases.md
+#   make hard-cases           the hard cases (opt-in, long) -> reports/hard_cases.md
 #   make peer-cadam [PEER_BED=smooth|staircase PEER_TEND=<s> PEER_OUT=<dir>]   the PySPH peer on
 #                             CADAM, scored as bfsph's gauges are (opt-in; needs python3-pysph)
 #   make new-case NAME=<name> BED=<profile.csv or CAD file>   scaffold geometries/<name>/
 #   make bench [BENCH_ARGS=]  solver performance, 10^4..10^6 particles -> reports/performance.*
 #                             (BENCH_ARGS=--quick: three small sizes; --profile: a perf profile;
 #                             --reuse: keep sizes/solver runs already measured; --help: all options)
+#   make swe-reference NAME=<case> [SWE_ARGS=]   the 1-D shallow-water yardstick of a case's gauges
 #   make format               clang-format every source file
+#   make clean                remove build/ and build-fuzz/ (runs/ and reports/ stay)
 
 BUILD ?= build
+# Threads per solve (default: one per core available; `make cases RUNS=2`: one each).
+THREADS ?=
+THREADS_ENV := $(if $(THREADS),OMP_NUM_THREADS=$(THREADS))
+
+help:
+	@sed -n '2,/^$$/{/^$$/d;s/^# \{0,1\}//;p}' Makefile
+
 JOBS ?= $(shell nproc)
 BIN := $(BUILD)/bin
 # The validation cases (`make cases`); the hard cases of issue #7 and the benchmark's basin run
@@ -29,7 +41,7 @@ BIN := $(BUILD)/bin
 HARD_CASES := steep_bump dam_break_overturning cadam_long lee_wet_dry noisy_bathymetry basin_million
 CASES := $(filter-out $(HARD_CASES) bench_basin,$(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml))))
 
-.PHONY: deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
+.PHONY: help deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -54,12 +66,12 @@ TAG ?=
 SET ?=
 
 case: build
-	@bash scripts/run_case.sh $(NAME) "$(DX)" "$(TEND)" $(BIN) "$(TAG)" '$(SET)'
+	@$(THREADS_ENV) bash scripts/run_case.sh $(NAME) "$(DX)" "$(TEND)" $(BIN) "$(TAG)" '$(SET)'
 
 # The validation batch: each case's validation.runs lists the runs its README reports.
 RUNS ?= 1
 cases: build
-	@RUNS=$(RUNS) bash scripts/run_cases.sh $(BIN) "$(TEND)" $(CASES)
+	@$(THREADS_ENV) RUNS=$(RUNS) bash scripts/run_cases.sh $(BIN) "$(TEND)" $(CASES)
 
 # The seed's case, short: the first 0.3 s of the dam break (about two minutes on 2 cores).
 demo: build

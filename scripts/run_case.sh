@@ -38,6 +38,27 @@ for arg in "$@"; do
   for kv in "${kvs[@]}"; do sets+=(--set "$kv"); done
 done
 
+# The settings a folder was made with (.run_case.sets, one --set per line): a run of other settings
+# in the same folder kept the old results, since no input file of the case had changed.
+base_sets=2
+[ -n "$tend" ] && base_sets=4
+if ((${#sets[@]} > base_sets)) && [ -z "$tag" ]; then
+  echo "run_case: SET without TAG: the run would share $out with the case's own settings;" \
+    "name its folder with TAG=<word>" >&2
+  exit 2
+fi
+sets_file=$out/.run_case.sets
+wanted=$(printf '%s\n' "${sets[@]}")
+# (A folder made before the settings were recorded is taken as it is.)
+if [ -f "$out/case.h5" ] && [ -f "$sets_file" ]; then
+  made=$(cat "$sets_file")
+  if [ "$made" != "$wanted" ]; then
+    echo "run_case: $out was made with $(echo $made | sed 's/--set //g'), not" \
+      "$(echo $wanted | sed 's/--set //g'): give these settings another TAG=, or remove $out" >&2
+    exit 2
+  fi
+fi
+
 newer() {  # newer TARGET SOURCES...: true if TARGET is missing or older than any source
   local target=$1; shift
   [ -e "$target" ] || return 0
@@ -46,6 +67,7 @@ newer() {  # newer TARGET SOURCES...: true if TARGET is missing or older than an
 
 if newer "$out/case.h5" "$case_dir" "$bin/bfsph-preprocess"; then
   "$bin/bfsph-preprocess" "$case_dir/case.toml" "${sets[@]}" -o "$out"
+  printf '%s\n' "$wanted" > "$sets_file"
 fi
 # The run's status; "killed" for a run.h5 without one (the solver writes it at the end: a run
 # killed with SIGKILL, or by a machine that went down).

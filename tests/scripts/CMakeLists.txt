@@ -28,3 +28,5 @@ set_tests_properties(scripts.peer_cadam PROPERTIES TIMEOUT 60)
 add_test(NAME scripts.script_help
   COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_script_help.py)
 set_tests_properties(scripts.script_help PROPERTIES TIMEOUT 300)
+add_test(NAME scripts.make_help COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_make_help.py)
+set_tests_properties(scripts.make_help PROPERTIES TIMEOUT 60)

@@ -202,6 +202,29 @@ class RunCasesTest(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("geometries/dam_break_flat/validation.runs:5: expected DX TEND TAG", r.stderr)
 
+    def run_case(self, tag, *sets):
+        env = dict(os.environ, OMP_NUM_THREADS="1")
+        return subprocess.run(["bash", "scripts/run_case.sh", "dam_break_flat", "0.0146", "0.01",
+                               BIN, tag, *sets], cwd=self.dir, capture_output=True, text=True,
+                              env=env)
+
+    def test_other_settings_never_reuse_a_folder(self):
+        # `make case SET='time.cfl=0.1'` without TAG reused the case's own run, silently.
+        r = self.run_case("", "time.cfl=0.1")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("SET without TAG", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "runs")))
+        self.assertEqual(self.run_case("cfl", "time.cfl=0.1").returncode, 0)
+        again = self.run_case("cfl", "time.cfl=0.1")  # the same settings: nothing to do
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertNotIn("PPE", again.stderr)
+        # The same TAG with other settings: refused, naming both.
+        other = self.run_case("cfl", "time.cfl=0.2")
+        self.assertEqual(other.returncode, 2, other.stderr)
+        self.assertIn("dam_break_flat-0.0146-t0.01-cfl was made with particles.dx=0.0146 "
+                      "time.end=0.01 time.cfl=0.1, not particles.dx=0.0146 time.end=0.01 "
+                      "time.cfl=0.2", other.stderr)
+
 
 if __name__ == "__main__":
     BIN = os.path.abspath(sys.argv.pop(1))

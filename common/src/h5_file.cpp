@@ -340,8 +340,8 @@ void require_format(const H5File& file, const std::string& format, std::int64_t 
   // A format attribute of the wrong kind is named as such by attribute_text.
   const std::string found = file.attribute_text("/", "format");
   if (found != format)
-    throw InputError(file.path().string() + ": is a \"" + found + "\" file, expected \"" + format +
-                     "\"");
+    throw InputError(file.path().string() + ": is a \"" + printable(found) +
+                     "\" file, expected \"" + format + "\"");
   const auto v = file.attribute_int("/", "version");
   if (v != version)
     throw InputError(file.path().string() + ": file version " + std::to_string(v) +

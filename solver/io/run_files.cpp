@@ -232,7 +232,7 @@ void require_same_run(const fs::path& file, const std::string& found, const fs::
                      "it cannot be matched with " +
                      case_file.string() + "; solve the case again without --restart");
   throw InputError(file.string() + ": belongs to a run of another case than " + case_file.string() +
-                   " (run identity " + found + ", the case's " + expected +
+                   " (run identity " + printable(found) + ", the case's " + expected +
                    "; the physics or particles differ): solve the case again without --restart");
 }
 

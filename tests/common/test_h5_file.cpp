@@ -73,6 +73,22 @@ TEST(CaseFile, ForeignAndWrongVersionFilesAreRejected) {
   }
   std::ofstream(dir.path() / "text.h5") << "not hdf5";
   EXPECT_THROW(read_case_file(dir.path() / "text.h5"), InputError);
+  // A format of another tool's making is quoted on one line (a newline in it made two; found by
+  // the HDF5 readers' fuzzer), and not at any length.
+  {
+    auto f = H5File::create(dir.path() / "odd.h5");
+    f.set_attribute("/", "format", std::string("a\nb") + std::string(200, 'c'));
+    f.set_attribute("/", "version", std::int64_t{1});
+    f.close();
+  }
+  try {
+    read_case_file(dir.path() / "odd.h5");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir.path() / "odd.h5").string() + ": is a \"a\\x0Ab" + std::string(61, 'c') +
+                  "...\" file, expected \"bfsph-case\"");
+  }
 }
 
 TEST(CaseFile, RunIdentityIgnoresTimeAndCommentsAndNothingElse) {

@@ -2,8 +2,10 @@
 // command can print it verbatim and exit non-zero.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace bfsph {
 
@@ -25,5 +27,22 @@ class WriteError : public RunError {
  public:
   using RunError::RunError;
 };
+
+// Text read from a file, fit to quote in a one-line message: control characters as \xNN, and at
+// most `max` characters ("..." after them).
+inline std::string printable(std::string_view text, std::size_t max = 64) {
+  std::string out;
+  for (const char c : text.substr(0, max)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", u);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return text.size() > max ? out + "..." : out;
+}
 
 }  // namespace bfsph

@@ -302,6 +302,19 @@ TEST(PostprocessCommand, TruncatedCaseFileFailsAndWritesNothing) {
   EXPECT_EQ(listing(bad), before);
 }
 
+TEST(PostprocessErrors, AFolderThatWasNeverSolvedIsRefusedAndGetsNothing) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "run";
+  ASSERT_EQ(make_run(dir, out, false).status, 0);
+  const auto before = listing(out);
+  const auto r = run(std::string(BFSPH_POSTPROCESS) + " " + quoted(out));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(out.string() + ": not solved yet (no run.h5); run bfsph-solve"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(listing(out), before);
+}
+
 TEST(PostprocessErrors, MissingFolderOrCaseFile) {
   testing::TempDir dir;
   auto r = run(std::string(BFSPH_POSTPROCESS) + " " + quoted(dir.path() / "nope"));

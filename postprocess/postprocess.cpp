@@ -115,6 +115,10 @@ Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
   // Each must also come from a run of this case.h5: snapshots left by a run of another case (or
   // of this one preprocessed again with another dx or g) would be read as this case's.
   const auto identity = run_identity(in.case_data);
+  for (const auto& path : in.snapshots)
+    solver::require_same_run(
+        path, solver::read_run_identity(path, solver::snapshot_format, solver::snapshot_version),
+        case_path, identity);
   // bfsph-solve writes run.h5 before its first snapshot, so a folder without it was never solved:
   // its "results" were a table of NaN and plots of nothing, with exit status 0.
   if (!fs::exists(solver::run_file_path(out)))
@@ -122,10 +126,6 @@ Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
                      out.string() + " first");
   solver::require_same_run(solver::run_file_path(out), solver::check_run_file(out), case_path,
                            identity);
-  for (const auto& path : in.snapshots)
-    solver::require_same_run(
-        path, solver::read_run_identity(path, solver::snapshot_format, solver::snapshot_version),
-        case_path, identity);
   return in;
 }
 

@@ -2,11 +2,14 @@
 """Fluid particles held at the bed by the motion clamp (zeta <= 0.1 dx), per snapshot: the
 diagnostic behind the CADAM README's lead on the bore blow-up.
 Usage: bed_pileup.py OUT [every=1]  -> time, particles at the bed, of them flagged surface"""
+import sys
+import os
 import argparse
 
 import h5py
 
-from snapshots import snapshot_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfsph import snapshot_files  # noqa: E402
 
 
 def main():

@@ -7,6 +7,7 @@ particle count. Prints one line per snapshot (every `every`) and a verdict line:
 The solver checks the same E every step (guard.energy_gain) and logs it in solve.log; this reads
 it back from the snapshots, for any run.
 Usage: conservation.py OUT [every=10]"""
+import os
 import argparse
 import re
 import sys
@@ -14,7 +15,8 @@ import sys
 import h5py
 import numpy as np
 
-from snapshots import snapshot_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfsph import snapshot_files  # noqa: E402
 
 
 def energy_history(out):

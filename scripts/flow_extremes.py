@@ -4,12 +4,14 @@ largest pressure and the highest particle: the numbers behind the READMEs' "max 
 "splash" and "pressure spike" statements.
 Usage: flow_extremes.py OUT [every=1] [fast=6.0 m/s]
   -> t, max |u| [m/s] at (xi, zeta), particles faster than `fast`, max p [Pa], max zeta [m]"""
+import os
 import argparse
 import sys
 
 import h5py, numpy as np
 
-from snapshots import snapshot_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfsph import snapshot_files  # noqa: E402
 
 
 def main():

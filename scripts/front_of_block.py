@@ -3,12 +3,14 @@
 sill crest, with a pool already beyond it): per run, the first snapshot time at which a particle
 that started behind X0 lies at or beyond X, in the bed-following coordinate xi.
 Usage: front_of_block.py OUT X0 X"""
+import os
 import argparse
 import sys
 
 import h5py, numpy as np
 
-from snapshots import snapshot_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfsph import snapshot_files  # noqa: E402
 
 
 def main():

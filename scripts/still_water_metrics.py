@@ -7,10 +7,12 @@ issue fails (speed < 1 % sqrt(gH), pressure within 2 % of rho g H, surface flat 
 zeta > 0). --every S also prints, every S seconds, the largest speed, where it is and its growth
 rate since the line before (a mode that grows from round-off shows as a steady rate).
 Importable: metrics(OUT, H, margin) returns the numbers (scripts/report.py uses it)."""
+import os
 import argparse, sys
 import h5py, numpy as np
 
-from snapshots import snapshot_files
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from bfsph import snapshot_files  # noqa: E402
 
 RHO, G = 1000.0, 9.81
 

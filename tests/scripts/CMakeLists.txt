@@ -30,3 +30,7 @@ add_test(NAME scripts.script_help
 set_tests_properties(scripts.script_help PROPERTIES TIMEOUT 300)
 add_test(NAME scripts.make_help COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_make_help.py)
 set_tests_properties(scripts.make_help PROPERTIES TIMEOUT 60)
+add_test(NAME scripts.python_reader
+  COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_reader.py
+    $<TARGET_FILE_DIR:bfsph-solve>)
+set_tests_properties(scripts.python_reader PROPERTIES TIMEOUT 120)

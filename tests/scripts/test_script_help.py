@@ -12,7 +12,7 @@ PYTHON = "/usr/bin/python3" if os.access("/usr/bin/python3", os.X_OK) else sys.e
 TIMEOUT = 60
 
 # Imported by the scripts, no command line of their own: --help runs them as a no-op.
-LIBRARIES = {"snapshots.py"}
+LIBRARIES = set()
 
 
 def scripts():

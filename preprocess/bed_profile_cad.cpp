@@ -41,7 +41,28 @@ std::string last_gmsh_error() {
 }
 
 // A CAD curve sampled along its parametrisation, densely enough for `spacing`.
-Polyline sample_parametric(int tag, double spacing) {
+// The most samples of a model's curves together: a 1 km reach sampled every 0.25 mm. Each curve
+// was clamped to 2e6 samples, silently coarser than asked, and six of them took a minute.
+constexpr double max_model_samples = 4e6;
+
+struct SampleBudget {
+  double left = max_model_samples;
+  const std::string& file;
+  double spacing;
+  void take(double n, double length) {
+    left -= n;
+    if (left < 0) {
+      std::ostringstream os;
+      os << file << ": the model's curves need more than " << max_model_samples
+         << " samples at geometry.cad_sample_spacing = " << spacing << " m (one curve alone is "
+         << length << " m long); raise cad_sample_spacing, or check the model's units";
+      throw InputError(os.str());
+    }
+  }
+};
+
+Polyline sample_parametric(int tag, SampleBudget& budget) {
+  const double spacing = budget.spacing;
   std::vector<double> lo, hi;
   gmsh::model::getParametrizationBounds(1, tag, lo, hi);
   auto evaluate = [&](std::size_t n) {
@@ -62,11 +83,13 @@ Polyline sample_parametric(int tag, double spacing) {
   double length = 0;
   for (std::size_t k = 1; k < coarse.x.size(); ++k)
     length += std::hypot(coarse.x[k] - coarse.x[k - 1], coarse.y[k] - coarse.y[k - 1]);
-  const auto n = static_cast<std::size_t>(std::clamp(std::ceil(length / spacing), 1.0, 2e6));
   std::string type;
   gmsh::model::getType(1, tag, type);
   // A straight line is exact with its two end points; more samples would only add noise.
-  return evaluate(type == "Line" ? 1 : n);
+  if (type == "Line") return evaluate(1);
+  const double n = std::max(1.0, std::ceil(length / spacing));
+  budget.take(n, length);  // before anything is allocated for them
+  return evaluate(static_cast<std::size_t>(n));
 }
 
 // A discrete (meshed) curve: chain its line elements into one ordered polyline.
@@ -100,11 +123,11 @@ Polyline sample_discrete(int tag) {
   return p;
 }
 
-Polyline sample_curve(int tag, double spacing) {
+Polyline sample_curve(int tag, SampleBudget& budget) {
   std::string type;
   gmsh::model::getType(1, tag, type);
   if (type == "Discrete curve" || type == "Discrete") return sample_discrete(tag);
-  return sample_parametric(tag, spacing);
+  return sample_parametric(tag, budget);
 }
 
 // Orders curves left to right and joins them; each curve is oriented with x increasing.
@@ -214,6 +237,7 @@ BedProfile read_cad_bed(const std::filesystem::path& file, const std::string& gr
   std::vector<Polyline> curves;
   bool grouped = false;
   std::vector<std::string> other_groups;
+  SampleBudget budget{max_model_samples, name, sample_spacing};
   try {
     gmsh::vectorpair groups;
     gmsh::model::getPhysicalGroups(groups, 1);
@@ -226,14 +250,16 @@ BedProfile read_cad_bed(const std::filesystem::path& file, const std::string& gr
       }
       std::vector<int> tags;
       gmsh::model::getEntitiesForPhysicalGroup(dim, tag, tags);
-      for (int t : tags) curves.push_back(sample_curve(t, sample_spacing));
+      for (int t : tags) curves.push_back(sample_curve(t, budget));
       grouped = true;
     }
     if (!grouped && other_groups.empty()) {
       gmsh::vectorpair entities;
       gmsh::model::getEntities(entities, 1);
-      for (const auto& [dim, tag] : entities) curves.push_back(sample_curve(tag, sample_spacing));
+      for (const auto& [dim, tag] : entities) curves.push_back(sample_curve(tag, budget));
     }
+  } catch (const InputError&) {
+    throw;
   } catch (...) {
     throw InputError(name + ": cannot sample the model's curves: " + last_gmsh_error());
   }

@@ -263,7 +263,7 @@ TEST(BedCad, StatementsThatActOutsideTheModelAreRefusedBeforeGmshRunsThem) {
   testing::TempDir dir;
   const auto marker = dir.path() / "ran";
   const std::string bed = sill_geo("");
-  for (const std::string statement :
+  for (const std::string& statement :
        {"SystemCall \"touch " + marker.string() + "\";", "Save \"" + marker.string() + "\";",
         "Printf(\"x\") > \"" + marker.string() + "\";", std::string("Exit;")}) {
     SCOPED_TRACE(statement);
@@ -274,6 +274,24 @@ TEST(BedCad, StatementsThatActOutsideTheModelAreRefusedBeforeGmshRunsThem) {
   }
   // In a comment or a string it is text, not a statement.
   EXPECT_EQ(error_of("bed.geo", "// SystemCall \"rm\";\nPrintf(\"Exit\");\n" + bed), "");
+}
+
+TEST(BedCad, AModelThatNeedsTooManySamplesIsRefusedSayingWhatToChange) {
+  // Each curve was clamped to 2e6 samples: silently coarser than asked, and slow for several.
+  testing::TempDir dir;
+  const auto geo = dir.write("long.geo",
+                             "Point(1) = {0, 0, 0};\nPoint(2) = {1000, 5, 0};\n"
+                             "Point(3) = {2000, 0, 0};\nSpline(1) = {1, 2, 3};\n");
+  try {
+    read_bed_profile(geo, "bottom", 1e-4);
+    FAIL() << "2e7 samples were taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("long.geo: the model's curves need more than 4e+06 "
+                                         "samples at geometry.cad_sample_spacing = 0.0001 m"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_GT(read_bed_profile(geo, "bottom", 0.01).x.size(), 199999u);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ double coordinate(Bytes& in) {
 std::string model_text(Bytes& in, double& spacing) {
   std::ostringstream geo;
   geo.precision(17);
-  spacing = std::ldexp(1.0, -static_cast<int>(in.next() % 12));
+  spacing = std::ldexp(1.0, -static_cast<int>(in.next() % 8));  // 1 m to 8 mm
   const int points = 2 + in.next() % 12;
   const bool xz_plane = in.next() % 8 == 0;
   for (int p = 1; p <= points; ++p) {

@@ -190,4 +190,32 @@ void plot_particles(const fs::path& dir, const std::string& name, const solver::
   render(dir, name);
 }
 
+void plot_surface(const fs::path& dir, std::span<const double> times, std::span<const double> x,
+                  std::span<const std::vector<double>> depth) {
+  std::ostringstream dat;
+  dat.precision(7);
+  dat << "# x_m t_s depth_m, one block per snapshot\n";
+  double d_max = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      dat << x[j] << ' ' << times[k] << ' ' << depth[k][j] << '\n';
+      d_max = std::max(d_max, depth[k][j]);
+    }
+    dat << '\n';
+  }
+  write_text_atomically(dir / "surface.dat", dat.str());
+  std::ostringstream gp;
+  gp << script_head("surface", "Water depth over x and t (bfsph-postprocess surface.csv)", 1000,
+                    700)
+     << "set view map\nset pm3d map corners2color c1\nset palette rgb 33,13,10\n"
+     << "set cbrange [0:" << (d_max > 0 ? d_max : 1) << "]\nset cblabel \"depth [m]\"\n"
+     << "set xlabel \"x [m]\"\nset ylabel \"t [s]\"\nset title \"water depth\"\nset key off\n"
+     << "set xrange [" << (x.empty() ? 0 : x.front()) << ":" << (x.empty() ? 1 : x.back())
+     << "]\nset yrange [" << (times.empty() ? 0 : times.front()) << ":"
+     << (times.size() > 1 ? times.back() : 1) << "]\n"
+     << "splot \"surface.dat\" using 1:2:3 with pm3d\n";
+  write_text_atomically(dir / "surface.gp", gp.str());
+  render(dir, "surface");
+}
+
 }  // namespace bfsph::post

@@ -44,4 +44,9 @@ void plot_particles(const std::filesystem::path& dir, const std::string& name,
                     const solver::Snapshot& snapshot, std::span<const double> bed_x,
                     std::span<const double> bed_h);
 
+// The water depth over x and t (surface.csv's depth as a map: x across, t up), so that a bore, its
+// reflections and the wet-dry fronts read as lines.  NAME = surface.
+void plot_surface(const std::filesystem::path& dir, std::span<const double> times,
+                  std::span<const double> x, std::span<const std::vector<double>> depth);
+
 }  // namespace bfsph::post

@@ -20,6 +20,7 @@
 #include "plots.hpp"
 #include "reference_data.hpp"
 #include "summary.hpp"
+#include "surface_profile.hpp"
 #include "vtk_output.hpp"
 
 namespace bfsph::post {
@@ -59,9 +60,10 @@ struct Inputs {
 struct History {
   std::vector<PvdEntry> pvd;
   std::vector<double> times;
-  std::vector<Series> gauge_depth;  // per gauge, the vol definition (gauges.hpp)
-  std::vector<Series> gauge_top;    // per gauge, the top definition
-  Series front;                     // front x over t
+  std::vector<Series> gauge_depth;      // per gauge, the vol definition (gauges.hpp)
+  std::vector<Series> gauge_top;        // per gauge, the top definition
+  std::vector<SurfaceProfile> surface;  // per snapshot
+  Series front;                         // front x over t
   std::size_t fluid_last = 0;
   std::optional<double> density_error_first, density_error_last;
   std::size_t vtu_written = 0, vtu_up_to_date = 0;
@@ -172,6 +174,8 @@ History process_snapshots(const Inputs& in, const fs::path& out) {
       h.gauge_top[g].value.push_back(
           gauge_depth_top(s.x, s.y, x, dx, in.case_data.bottom.value(x)));
     }
+    h.surface.push_back(
+        surface_profile(s.x, volume, in.config.geometry.x_min, in.config.geometry.x_max, dx));
     h.front.t.push_back(s.time);
     h.front.value.push_back(front_position(s.x, s.zeta, dx));
     // The interior is found from the free-surface flags; the solver's first snapshot (t = 0,
@@ -188,16 +192,40 @@ History process_snapshots(const Inputs& in, const fs::path& out) {
   return h;
 }
 
-void write_gauges_csv(const fs::path& file, const CaseConfig& config, const History& h) {
+// Per gauge: the vol depth, the top depth, and the level h(x_g) + vol depth above the datum y = 0
+// (what a water-level gauge reads; the bed's own height where it is dry).
+void write_gauges_csv(const fs::path& file, const Inputs& in, const History& h) {
+  const auto& gauges = in.config.gauges;
   std::ostringstream csv;
   csv << "t_s";
-  for (const auto& g : config.gauges) csv << ',' << g.name << "_depth_m," << g.name << "_top_m";
+  for (const auto& g : gauges)
+    csv << ',' << g.name << "_depth_m," << g.name << "_top_m," << g.name << "_level_m";
   csv << '\n' << std::setprecision(9);
   for (std::size_t k = 0; k < h.times.size(); ++k) {
     csv << h.times[k];
-    for (std::size_t g = 0; g < config.gauges.size(); ++g)
-      csv << ',' << h.gauge_depth[g].value[k] << ',' << h.gauge_top[g].value[k];
+    for (std::size_t g = 0; g < gauges.size(); ++g)
+      csv << ',' << h.gauge_depth[g].value[k] << ',' << h.gauge_top[g].value[k] << ','
+          << in.case_data.bottom.value(gauges[g].x) + h.gauge_depth[g].value[k];
     csv << '\n';
+  }
+  write_text_atomically(file, csv.str());
+}
+
+// The surface along x at every snapshot, one block per time (blank lines between: gnuplot's
+// blocks for a space-time map; CSV readers skip them).
+void write_surface_csv(const fs::path& file, const Inputs& in, const History& h) {
+  std::ostringstream csv;
+  csv << "t_s,x_m,depth_m,level_m\n" << std::setprecision(9);
+  std::vector<double> bed;
+  for (std::size_t k = 0; k < h.surface.size(); ++k) {
+    const auto& p = h.surface[k];
+    if (bed.size() != p.x.size()) {
+      bed.clear();
+      for (double x : p.x) bed.push_back(in.case_data.bottom.value(x));
+    }
+    if (k) csv << '\n';
+    for (std::size_t j = 0; j < p.x.size(); ++j)
+      csv << h.times[k] << ',' << p.x[j] << ',' << p.depth[j] << ',' << bed[j] + p.depth[j] << '\n';
   }
   write_text_atomically(file, csv.str());
 }
@@ -288,6 +316,12 @@ bool make_plots(const Options& options, const Inputs& in, const History& h, cons
     attempt(
         [&] { plot_gauge(dir, gauge.name, gauge.x, h.gauge_depth[g], h.gauge_top[g], measured); });
   }
+  // A map needs two times at least; the profile's stations are the same at every snapshot.
+  if (h.surface.size() > 1 && !h.surface.front().x.empty()) {
+    std::vector<std::vector<double>> depth;
+    for (const auto& p : h.surface) depth.push_back(p.depth);
+    attempt([&] { plot_surface(dir, h.times, h.surface.front().x, depth); });
+  }
   if (cavity) attempt([&] { plot_cavity(dir, *cavity); });
   if (!in.front_refs.empty()) {
     std::vector<LabelledSeries> measured;
@@ -346,7 +380,8 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
       << h.vtu_up_to_date << " up to date\n";
 
   // 2. Gauges.
-  write_gauges_csv(out / "gauges.csv", in.config, h);
+  write_gauges_csv(out / "gauges.csv", in, h);
+  write_surface_csv(out / "surface.csv", in, h);
 
   // 3. Comparison with the measurements.
   SummaryData summary;
@@ -425,7 +460,8 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
 
   // 5. Plots.
   const bool plotted = options.plots && make_plots(options, in, h, front_Z, cavity, log, warnings);
-  log << "  wrote " << out.string() << "/{particles.pvd, vtk/, gauges.csv, summary.json"
+  log << "  wrote " << out.string()
+      << "/{particles.pvd, vtk/, gauges.csv, surface.csv, summary.json"
       << (in.front_refs.empty() ? "" : ", front.csv") << (cavity ? ", cavity_energy.csv" : "")
       << (plotted ? ", plots/" : "") << "}\n";
 }

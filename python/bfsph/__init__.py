@@ -8,6 +8,7 @@
     run.log.time, run.log.dt                # every step of the run (run.h5 /log)
     run.monitors                            # run.h5 /monitors: {group: {series: array}}
     run.gauges["G1_depth_m"]                # OUT/gauges.csv of bfsph-postprocess, by column
+    run.surface["level_m"]                  # OUT/surface.csv: the surface along x at every time
 
 File layouts: docs/file-formats.md. Every attribute is returned decoded (str, int, float).
 """
@@ -180,6 +181,14 @@ class Run:
                                  deletechars="", comments="#")
             return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
         return self._once("gauges", read)
+
+    @property
+    def surface(self):
+        """OUT/surface.csv by column: t_s, x_m, depth_m, level_m, one row per station and time."""
+        def read():
+            data = np.genfromtxt(self._file("surface.csv"), delimiter=",", names=True)
+            return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
+        return self._once("surface", read)
 
     # ---- helpers -------------------------------------------------------------------------------
     def _read_text(self, name, dataset):

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gauges.hpp"
+#include "surface_profile.hpp"
 
 namespace bfsph::post {
 namespace {
@@ -137,6 +138,26 @@ TEST(FrontPosition, StrayParticleAheadOfTheFrontDoesNotCount) {
   x.push_back(19.5 * dx + 2.5 * dx);  // 2.5 dx ahead of the last one
   zeta.push_back(0.5 * dx);
   EXPECT_NEAR(front_position(x, zeta, dx), 20 * dx, 1e-12);
+}
+
+// The profile is the vol gauge at every column boundary, found in one pass: on a ragged cloud
+// (columns of 3 to 9 particles, fitted volumes, a splash) every station must read what a gauge
+// there reads.
+TEST(SurfaceProfile, IsTheVolGaugeAtEveryStation) {
+  Cloud c;
+  for (int k = 0; k < 60; ++k) {
+    const int layers = 3 + (k * 7) % 7;
+    for (int j = 0; j < layers; ++j)
+      c.add((k + 0.5) * dx, (j + 0.5) * dx, j + 1 == layers ? dx * dx * (1 + 0.01 * k) : dx * dx);
+  }
+  c.add(30.3 * dx, 40 * dx);  // a splash
+  const auto p = surface_profile(c.x, c.volume, 0.0, 64 * dx, dx);
+  ASSERT_EQ(p.x.size(), 63u);
+  for (std::size_t k = 0; k < p.x.size(); ++k) {
+    EXPECT_DOUBLE_EQ(p.x[k], static_cast<double>(k + 1) * dx);
+    EXPECT_NEAR(p.depth[k], c.vol(p.x[k]), 1e-15) << k;
+  }
+  EXPECT_EQ(p.depth.back(), 0.0);  // columns 60 to 63 are dry
 }
 
 }  // namespace

@@ -111,7 +111,9 @@ void check_gauges(const fs::path& out) {
   std::ifstream csv(out / "gauges.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "t_s,G_flat_depth_m,G_flat_top_m,G_crest_depth_m,G_crest_top_m");
+  EXPECT_EQ(line,
+            "t_s,G_flat_depth_m,G_flat_top_m,G_flat_level_m,G_crest_depth_m,G_crest_top_m,"
+            "G_crest_level_m");
   std::size_t rows = 0;
   while (std::getline(csv, line)) {
     ++rows;
@@ -127,9 +129,39 @@ void check_gauges(const fs::path& out) {
             << name << " " << definition << ": " << line;
         EXPECT_NEAR(std::stod(field), level - bed.value(x), 1e-3)
             << name << " " << definition << ": " << line;
+        if (std::string(definition) == "top") {
+          // The level: the still water's surface, whatever the bed below.
+          std::getline(ss, field, ',');
+          EXPECT_NEAR(std::stod(field), level, 1e-3) << name << " level: " << line;
+        }
       }
   }
   EXPECT_EQ(rows, solver::list_snapshots(out).size());
+}
+
+// surface.csv: every snapshot's profile at the stations x_min + k dx, one block per time; over
+// still water the level is the still level at every station but the two beside the walls (half a
+// strip there is wall).
+void check_surface(const fs::path& out) {
+  std::ifstream csv(out / "surface.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t_s,x_m,depth_m,level_m");
+  std::size_t rows = 0, blocks = 1;
+  while (std::getline(csv, line)) {
+    if (line.empty()) {
+      ++blocks;
+      continue;
+    }
+    ++rows;
+    double t, x, depth, surface;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &depth, &surface), 4) << line;
+    if (x > 1.5 * dx && x < 2.0 - 1.5 * dx) {
+      EXPECT_NEAR(surface, level, 1e-3) << line;
+    }
+  }
+  EXPECT_EQ(blocks, solver::list_snapshots(out).size());
+  EXPECT_EQ(rows, blocks * 99);  // 2 m at dx = 0.02: 100 columns, 99 stations between them
 }
 
 void check_summary(const fs::path& out) {
@@ -158,7 +190,7 @@ void check_summary(const fs::path& out) {
 void check_plots(const fs::path& out) {
   const auto plots = out / "plots";
   std::vector<std::string> names = {"gauge_G_flat", "gauge_G_crest", "particles_000001",
-                                    "particles_000002"};
+                                    "particles_000002", "surface"};
   EXPECT_FALSE(fs::exists(plots / "particles_000000.png")) << "no [[plot]] asked for t = 0";
   for (const auto& name : names) {
     const auto png = testing::read_file_bytes(plots / (name + ".png"));
@@ -198,6 +230,10 @@ TEST(PostprocessCommand, ReadsBackEveryOutputOfAStillWaterRun) {
   {
     SCOPED_TRACE("gauges");
     check_gauges(out);
+  }
+  {
+    SCOPED_TRACE("surface");
+    check_surface(out);
   }
   {
     SCOPED_TRACE("summary");

@@ -55,6 +55,7 @@ class PythonReaderTest(unittest.TestCase):
         self.assertEqual(run.attributes["run_identity"], last.run_identity)
         self.assertRegex(run.attributes["bfsph_commit"], r"^([0-9a-f]{40}(-dirty)?|unknown)$")
         self.assertEqual(len(run.gauges["t_s"]), 6)
+        self.assertEqual(len(run.surface["t_s"]), 6 * 39)  # 0.584 m at dx = 0.0146: 39 stations
         self.assertEqual(run.bed.x.shape, run.bed.h.shape)
         self.assertEqual([s.time for s in run.snapshots(every=4)], [0.0, 0.04, 0.05])
 

@@ -3,6 +3,7 @@ add_library(bfsph_postprocess STATIC
   vtk_output.cpp
   gauges.cpp
   surface_profile.cpp
+  probes.cpp
   reference_data.cpp
   density_check.cpp
   summary.cpp

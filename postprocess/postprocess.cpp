@@ -18,6 +18,7 @@
 #include "gauges.hpp"
 #include "io/run_files.hpp"
 #include "plots.hpp"
+#include "probes.hpp"
 #include "reference_data.hpp"
 #include "summary.hpp"
 #include "surface_profile.hpp"
@@ -60,10 +61,11 @@ struct Inputs {
 struct History {
   std::vector<PvdEntry> pvd;
   std::vector<double> times;
-  std::vector<Series> gauge_depth;      // per gauge, the vol definition (gauges.hpp)
-  std::vector<Series> gauge_top;        // per gauge, the top definition
-  std::vector<SurfaceProfile> surface;  // per snapshot
-  Series front;                         // front x over t
+  std::vector<Series> gauge_depth;                // per gauge, the vol definition (gauges.hpp)
+  std::vector<Series> gauge_top;                  // per gauge, the top definition
+  std::vector<SurfaceProfile> surface;            // per snapshot
+  std::vector<std::vector<ProbeReading>> probes;  // per snapshot, per probe
+  Series front;                                   // front x over t
   std::size_t fluid_last = 0;
   std::optional<double> density_error_first, density_error_last;
   std::size_t vtu_written = 0, vtu_up_to_date = 0;
@@ -176,6 +178,12 @@ History process_snapshots(const Inputs& in, const fs::path& out) {
     }
     h.surface.push_back(
         surface_profile(s.x, volume, in.config.geometry.x_min, in.config.geometry.x_max, dx));
+    auto& readings = h.probes.emplace_back();
+    for (const auto& probe : in.config.probes)
+      readings.push_back(probe_reading({s.xi, s.zeta, volume, s.u, s.v, s.p}, probe.x,
+                                       probe.y - in.case_data.bottom.value(probe.x),
+                                       in.config.particles.kernel, in.config.particles.h_over_dx,
+                                       dx));
     h.front.t.push_back(s.time);
     h.front.value.push_back(front_position(s.x, s.zeta, dx));
     // The interior is found from the free-surface flags; the solver's first snapshot (t = 0,
@@ -206,6 +214,21 @@ void write_gauges_csv(const fs::path& file, const Inputs& in, const History& h) 
     for (std::size_t g = 0; g < gauges.size(); ++g)
       csv << ',' << h.gauge_depth[g].value[k] << ',' << h.gauge_top[g].value[k] << ','
           << in.case_data.bottom.value(gauges[g].x) + h.gauge_depth[g].value[k];
+    csv << '\n';
+  }
+  write_text_atomically(file, csv.str());
+}
+
+// Per probe: u, v and p at every snapshot (NaN while the probe is dry).
+void write_probes_csv(const fs::path& file, const Inputs& in, const History& h) {
+  std::ostringstream csv;
+  csv << "t_s";
+  for (const auto& p : in.config.probes)
+    csv << ',' << p.name << "_u_m_s," << p.name << "_v_m_s," << p.name << "_p_pa";
+  csv << '\n' << std::setprecision(9);
+  for (std::size_t k = 0; k < h.times.size(); ++k) {
+    csv << h.times[k];
+    for (const auto& r : h.probes[k]) csv << ',' << r.u << ',' << r.v << ',' << r.p;
     csv << '\n';
   }
   write_text_atomically(file, csv.str());
@@ -382,6 +405,7 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
   // 2. Gauges.
   write_gauges_csv(out / "gauges.csv", in, h);
   write_surface_csv(out / "surface.csv", in, h);
+  if (!in.config.probes.empty()) write_probes_csv(out / "probes.csv", in, h);
 
   // 3. Comparison with the measurements.
   SummaryData summary;
@@ -462,6 +486,7 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
   const bool plotted = options.plots && make_plots(options, in, h, front_Z, cavity, log, warnings);
   log << "  wrote " << out.string()
       << "/{particles.pvd, vtk/, gauges.csv, surface.csv, summary.json"
+      << (in.config.probes.empty() ? "" : ", probes.csv")
       << (in.front_refs.empty() ? "" : ", front.csv") << (cavity ? ", cavity_energy.csv" : "")
       << (plotted ? ", plots/" : "") << "}\n";
 }

@@ -66,8 +66,14 @@ newer() {  # newer TARGET SOURCES...: true if TARGET is missing or older than an
 }
 
 if newer "$out/case.h5" "$case_dir" "$bin/bfsph-preprocess"; then
-  "$bin/bfsph-preprocess" "$case_dir/case.toml" "${sets[@]}" -o "$out"
+  report=$("$bin/bfsph-preprocess" "$case_dir/case.toml" "${sets[@]}" -o "$out")
+  printf '%s\n' "$report"
   printf '%s\n' "$wanted" > "$sets_file"
+  # Only what the postprocess reads changed ([[gauge]], [[probe]], [[plot]], ...): the run holds,
+  # and its run.h5 is as new as the case again, so the postprocess alone runs.
+  if [[ $report == *"kept the results of the run"* ]] && [ -f "$out/run.h5" ]; then
+    touch -r "$out/case.h5" "$out/run.h5"
+  fi
 fi
 # The run's status; "killed" for a run.h5 without one (the solver writes it at the end: a run
 # killed with SIGKILL, or by a machine that went down).

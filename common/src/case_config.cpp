@@ -309,6 +309,18 @@ const ParameterTable<GaugeConfig>& gauge_table() {
   return t;
 }
 
+const ParameterTable<ProbeConfig>& probe_table() {
+  static const auto t =
+      ParameterTable<ProbeConfig>(
+          "probe", "a point probe: velocity and pressure of the water there (repeatable)")
+          .name_text("name", &ProbeConfig::name,
+                     "probe name, used in column names of probes.csv ([A-Za-z0-9_.-]+)")
+          .real("x", &ProbeConfig::x, std::nullopt, -1e6, 1e6, "probe position x [m]")
+          .real("y", &ProbeConfig::y, std::nullopt, -1e6, 1e6,
+                "probe position y [m] (physical plane; NaN in probes.csv while it is dry)");
+  return t;
+}
+
 const ParameterTable<PlotConfig>& plot_table() {
   static const auto t =
       ParameterTable<PlotConfig>("plot", "a particle plot of bfsph-postprocess (repeatable)")
@@ -425,6 +437,16 @@ void validate(CaseConfig& c, const std::string& file) {
     if (gauge.x < g.x_min || gauge.x > g.x_max)
       fail(key + ".x = " + format_real(gauge.x) + " lies outside [x_min, x_max]");
   }
+  std::set<std::string> probe_names;
+  for (std::size_t k = 0; k < c.probes.size(); ++k) {
+    const auto& probe = c.probes[k];
+    const std::string key = "probe[" + std::to_string(k) + "]";
+    if (probe.name.empty()) fail(key + ".name is empty");
+    if (!probe_names.insert(probe.name).second)
+      fail(key + ".name \"" + probe.name + "\" is repeated");
+    if (probe.x < g.x_min || probe.x > g.x_max)
+      fail(key + ".x = " + format_real(probe.x) + " lies outside [x_min, x_max]");
+  }
   for (std::size_t k = 0; k < c.references.size(); ++k) {
     const auto& r = c.references[k];
     if (r.quantity == "gauge_depth" && !names.count(r.gauge))
@@ -437,8 +459,9 @@ CaseConfig parse_root(const toml::value& root, const std::string& name,
                       const std::filesystem::path& base_dir, bool check_paths) {
   ReadContext ctx{name, base_dir, "", check_paths};
   static const std::set<std::string> sections = {
-      "case",     "geometry",  "particles", "physics", "time",  "ppe",       "free_surface",
-      "shifting", "collision", "guard",     "fluid",   "gauge", "reference", "plot"};
+      "case",  "geometry",     "particles", "physics",   "time",
+      "ppe",   "free_surface", "shifting",  "collision", "guard",
+      "fluid", "gauge",        "probe",     "reference", "plot"};
   for (const auto& [key, value] : root.as_table()) {
     if (!sections.count(key)) {
       std::string list;
@@ -460,6 +483,7 @@ CaseConfig parse_root(const toml::value& root, const std::string& name,
   read_section(root, guard_table(), c.guard, ctx);
   c.fluid = read_array(root, fluid_table(), ctx);
   c.gauges = read_array(root, gauge_table(), ctx);
+  c.probes = read_array(root, probe_table(), ctx);
   c.references = read_array(root, reference_table(), ctx);
   c.plots = read_array(root, plot_table(), ctx);
   validate(c, name);
@@ -630,6 +654,7 @@ std::string resolved_toml(const CaseConfig& c) {
   section(guard_table(), c.guard);
   array(fluid_table(), c.fluid);
   array(gauge_table(), c.gauges);
+  array(probe_table(), c.probes);
   array(reference_table(), c.references);
   array(plot_table(), c.plots);
   return os.str();
@@ -648,6 +673,7 @@ void describe_parameters(std::ostream& os) {
   guard_table().describe(os, "[guard]");
   fluid_table().describe(os, "[[fluid]]");
   gauge_table().describe(os, "[[gauge]]");
+  probe_table().describe(os, "[[probe]]");
   reference_table().describe(os, "[[reference]]");
   plot_table().describe(os, "[[plot]]");
 }

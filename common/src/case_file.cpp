@@ -109,8 +109,8 @@ class Fnv {
 // The resolved case text as far as the solver's results depend on it: without comments (the
 // source's path), [time], and the tables only the postprocess reads.
 std::string physics_text(const std::string& resolved) {
-  static const std::set<std::string> ignored = {"[time]", "[case]", "[[gauge]]", "[[reference]]",
-                                                "[[plot]]"};
+  static const std::set<std::string> ignored = {"[time]",    "[case]",        "[[gauge]]",
+                                                "[[probe]]", "[[reference]]", "[[plot]]"};
   std::istringstream in(resolved);
   std::string out;
   bool skipping = false;

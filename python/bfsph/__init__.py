@@ -183,6 +183,15 @@ class Run:
         return self._once("gauges", read)
 
     @property
+    def probes(self):
+        """OUT/probes.csv by column: t_s, then per [[probe]] <name>_u_m_s, _v_m_s, _p_pa."""
+        def read():
+            data = np.genfromtxt(self._file("probes.csv"), delimiter=",", names=True,
+                                 deletechars="")
+            return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
+        return self._once("probes", read)
+
+    @property
     def surface(self):
         """OUT/surface.csv by column: t_s, x_m, depth_m, level_m, one row per station and time."""
         def read():

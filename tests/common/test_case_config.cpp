@@ -107,6 +107,27 @@ TEST(CaseConfig, DeepNestingIsRefusedBeforeParsing) {
   EXPECT_EQ(e.find("nested"), std::string::npos) << e;
 }
 
+TEST(CaseConfig, ProbesAreNamedOnceEachAndLieInTheDomain) {
+  const auto error_of = [](const std::string& probes) -> std::string {
+    try {
+      const auto c = parse_case_text(std::string(minimal) + probes, "case.toml", ".", false);
+      EXPECT_EQ(c.probes.size(), 1u);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of("[[probe]]\nname = \"P\"\nx = 0.5\ny = 0.1\n"), "");
+  EXPECT_NE(error_of("[[probe]]\nname = \"P\"\nx = 0.5\ny = 0.1\n[[probe]]\nname = \"P\"\n"
+                     "x = 0.2\ny = 0.1\n")
+                .find("probe[1].name \"P\" is repeated"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[probe]]\nname = \"P\"\nx = 7.0\ny = 0.1\n")
+                .find("probe[0].x = 7.0 lies outside [x_min, x_max]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[[probe]]\nname = \"P\"\nx = 0.5\n").find("y"), std::string::npos);
+}
+
 TEST(CaseConfig, ValuesThatWereAcceptedWithoutAWord) {
   const auto error_with = [](const std::vector<std::string>& overrides) -> std::string {
     testing::TempDir dir;

@@ -85,9 +85,9 @@ TEST(CaseFile, ForeignAndWrongVersionFilesAreRejected) {
     read_case_file(dir.path() / "odd.h5");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              (dir.path() / "odd.h5").string() + ": is a \"a\\x0Ab" + std::string(61, 'c') +
-                  "...\" file, expected \"bfsph-case\"");
+    EXPECT_EQ(std::string(e.what()), (dir.path() / "odd.h5").string() + ": is a \"a\\x0Ab" +
+                                         std::string(61, 'c') +
+                                         "...\" file, expected \"bfsph-case\"");
   }
 }
 
@@ -112,6 +112,7 @@ TEST(CaseFile, RunIdentityIgnoresTimeAndCommentsAndNothingElse) {
   EXPECT_EQ(with_text("end = 1", "end = 2"), id);
   EXPECT_EQ(with_text("output_interval = 0.1", "output_interval = 0.05"), id);
   EXPECT_EQ(with_text("name = \"G1\"", "name = \"G2\""), id);
+  EXPECT_EQ(with_text("x = 0.5\n", "x = 0.5\n\n[[probe]]\nname = \"P\"\nx = 0.5\ny = 0.1\n"), id);
   // What may not.
   EXPECT_NE(with_text("g = 9.81", "g = 30"), id);
   EXPECT_NE(with_text("rho = 1000", "rho = 500"), id);

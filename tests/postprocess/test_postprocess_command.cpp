@@ -338,6 +338,44 @@ TEST(PostprocessCommand, TruncatedCaseFileFailsAndWritesNothing) {
   EXPECT_EQ(listing(bad), before);
 }
 
+// A probe added to a finished run's case: preprocessing again keeps the run (probes are not part
+// of its identity) and the postprocess alone fills probes.csv. Still water: at rest, hydrostatic.
+TEST(PostprocessCommand, AProbeAddedToAFinishedRunIsFilledWithoutASolve) {
+  testing::TempDir dir;
+  const auto out = dir.path() / "run";
+  ASSERT_EQ(make_run(dir, out, true).status, 0);
+  const auto snapshots = testing::read_file_bytes(solver::snapshot_path(out, 2));
+  const auto case_file =
+      dir.write("case.toml", case_text() +
+                                 "[[probe]]\nname = \"P_mid\"\nx = 0.5\ny = 0.15\n"
+                                 "[[probe]]\nname = \"P_air\"\nx = 0.5\ny = 0.45\n");
+  const auto pre =
+      run(std::string(BFSPH_PREPROCESS) + " " + quoted(case_file) + " -o " + quoted(out));
+  ASSERT_EQ(pre.status, 0) << pre.output;
+  EXPECT_NE(pre.output.find("kept the results of the run"), std::string::npos) << pre.output;
+  const auto post = run(std::string(BFSPH_POSTPROCESS) + " " + quoted(out) + " --no-plots");
+  ASSERT_EQ(post.status, 0) << post.output;
+  EXPECT_EQ(testing::read_file_bytes(solver::snapshot_path(out, 2)), snapshots);
+  std::ifstream csv(out / "probes.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t_s,P_mid_u_m_s,P_mid_v_m_s,P_mid_p_pa,P_air_u_m_s,P_air_v_m_s,P_air_p_pa");
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    double t, u, v, p;
+    char air[64];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%63s", &t, &u, &v, &p, air), 5) << line;
+    EXPECT_LT(std::hypot(u, v), 1e-6) << line;
+    // The t = 0 snapshot is written before the first pressure solve: p = 0 there.
+    if (t > 0) {
+      EXPECT_NEAR(p, 1000 * 9.81 * (level - 0.15), 0.01 * 1000 * 9.81 * level) << line;
+    }
+    EXPECT_EQ(std::string(air), "nan,nan,nan") << "above the water: dry";
+  }
+  EXPECT_EQ(rows, 3u);
+}
+
 TEST(PostprocessErrors, AFolderThatWasNeverSolvedIsRefusedAndGetsNothing) {
   testing::TempDir dir;
   const auto out = dir.path() / "run";

@@ -225,6 +225,18 @@ class RunCasesTest(unittest.TestCase):
                       "time.end=0.01 time.cfl=0.1, not particles.dx=0.0146 time.end=0.01 "
                       "time.cfl=0.2", other.stderr)
 
+    def test_a_probe_added_to_a_finished_run_needs_no_solve(self):
+        self.assertEqual(self.run_case("p").returncode, 0)
+        with open(os.path.join(self.dir, "geometries", "dam_break_flat", "case.toml"), "a") as f:
+            f.write('\n[[probe]]\nname = "P1"\nx = 0.05\ny = 0.02\n')
+        r = self.run_case("p")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("kept the results of the run", r.stdout)
+        self.assertNotIn("PPE", r.stderr)  # no progress line: nothing solved again
+        out = os.path.join(self.dir, "runs", "dam_break_flat-0.0146-t0.01-p")
+        with open(os.path.join(out, "probes.csv")) as f:
+            self.assertEqual(f.readline().strip(), "t_s,P1_u_m_s,P1_v_m_s,P1_p_pa")
+
 
 if __name__ == "__main__":
     BIN = os.path.abspath(sys.argv.pop(1))

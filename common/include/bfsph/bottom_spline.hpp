@@ -1,5 +1,6 @@
 // The bed y = h(x) as a C² cubic spline with analytic h' and h''. One implementation, used by the
-// preprocessor (which builds it), the solver (h', h'' at particles) and the postprocessor (mapping).
+// preprocessor (which builds it), the solver (h', h'' at particles) and the postprocessor
+// (mapping).
 #pragma once
 
 #include <span>

@@ -114,6 +114,13 @@ struct GaugeConfig {
   double x = 0;
 };
 
+// A point of the flow where the postprocessor reads velocity and pressure (SPH interpolation of
+// the fluid particles), in the physical plane.
+struct ProbeConfig {
+  std::string name;
+  double x = 0, y = 0;
+};
+
 // A particle picture the postprocessor draws (both planes, coloured by pressure).
 struct PlotConfig {
   double time = 0;
@@ -140,6 +147,7 @@ struct CaseConfig {
   GuardConfig guard;
   std::vector<FluidRegionConfig> fluid;
   std::vector<GaugeConfig> gauges;
+  std::vector<ProbeConfig> probes;
   std::vector<ReferenceConfig> references;
   std::vector<PlotConfig> plots;
 

@@ -45,10 +45,10 @@ bool is_preprocess_output(std::string_view name);
 
 // The identity of a run of this case: a hash (16 hex digits) of everything the solver's results
 // depend on but time — the resolved case text without its comments, its [time] table and the
-// tables only the postprocess reads ([case], [[gauge]], [[reference]], [[plot]]), dx, the bed
-// spline and every particle array. bfsph-solve writes it into run.h5, the checkpoint and every
-// snapshot; --restart and bfsph-postprocess refuse files whose identity differs from case.h5's,
-// so results of two cases are never mixed, while a case preprocessed again with another
+// tables only the postprocess reads ([case], [[gauge]], [[probe]], [[reference]], [[plot]]), dx,
+// the bed spline and every particle array. bfsph-solve writes it into run.h5, the checkpoint and
+// every snapshot; --restart and bfsph-postprocess refuse files whose identity differs from
+// case.h5's, so results of two cases are never mixed, while a case preprocessed again with another
 // time.end continues its run.
 std::string run_identity(const CaseData& data);
 

@@ -1,10 +1,8 @@
 // Declared parameters, in the manner of deal.II's ParameterHandler: every key of a case file is
-// declared exactly once, bound to the struct member it fills, with its type, default, range and doc.
-// The same declaration reads TOML (rejecting unknown keys and out-of-range values with file:line),
-// writes the resolved value back, and documents itself (`--list-parameters`).
+// declared exactly once, bound to the struct member it fills, with its type, default, range and
+// doc. The same declaration reads TOML (rejecting unknown keys and out-of-range values with
+// file:line), writes the resolved value back, and documents itself (`--list-parameters`).
 #pragma once
-
-#include <toml.hpp>
 
 #include <algorithm>
 #include <array>
@@ -18,6 +16,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <toml.hpp>
 #include <vector>
 
 #include "bfsph/error.hpp"
@@ -41,7 +40,8 @@ std::string where(const ReadContext& ctx, const toml::value& value);
 template <class S>
 class ParameterTable {
  public:
-  ParameterTable(std::string name, std::string doc) : name_(std::move(name)), doc_(std::move(doc)) {}
+  ParameterTable(std::string name, std::string doc)
+      : name_(std::move(name)), doc_(std::move(doc)) {}
 
   const std::string& name() const { return name_; }
   const std::string& doc() const { return doc_; }
@@ -49,7 +49,8 @@ class ParameterTable {
   ParameterTable& real(std::string key, double S::*field, std::optional<double> fallback, double lo,
                        double hi, std::string doc) {
     std::string range = "[" + format_real(lo) + ", " + format_real(hi) + "]";
-    add(key, "real in " + range, fallback ? format_real(*fallback) : "", doc,
+    add(
+        key, "real in " + range, fallback ? format_real(*fallback) : "", doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           if (!v) {
             if (!fallback) throw missing(ctx, key, doc);
@@ -66,10 +67,11 @@ class ParameterTable {
   ParameterTable& optional_real(std::string key, std::optional<double> S::*field, double lo,
                                 double hi, std::string doc) {
     std::string range = "[" + format_real(lo) + ", " + format_real(hi) + "]";
-    add(key, "real in " + range + " (optional)", "unset", doc,
+    add(
+        key, "real in " + range + " (optional)", "unset", doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
-          s.*field = v ? std::optional<double>(read_real(*v, ctx, key, lo, hi, range))
-                       : std::nullopt;
+          s.*field =
+              v ? std::optional<double>(read_real(*v, ctx, key, lo, hi, range)) : std::nullopt;
         },
         [=](const S& s) -> std::string {
           return (s.*field) ? format_real(*(s.*field)) : std::string();
@@ -80,7 +82,8 @@ class ParameterTable {
   ParameterTable& integer(std::string key, int S::*field, int fallback, int lo, int hi,
                           std::string doc) {
     std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    add(key, "integer in " + range, std::to_string(fallback), doc,
+    add(
+        key, "integer in " + range, std::to_string(fallback), doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           if (!v) {
             s.*field = fallback;
@@ -98,7 +101,8 @@ class ParameterTable {
   }
 
   ParameterTable& boolean(std::string key, bool S::*field, bool fallback, std::string doc) {
-    add(key, "boolean", fallback ? "true" : "false", doc,
+    add(
+        key, "boolean", fallback ? "true" : "false", doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           if (!v) {
             s.*field = fallback;
@@ -113,7 +117,8 @@ class ParameterTable {
 
   ParameterTable& text(std::string key, std::string S::*field, std::optional<std::string> fallback,
                        std::string doc) {
-    add(key, "string", fallback ? quote_toml(*fallback) : "", doc,
+    add(
+        key, "string", fallback ? quote_toml(*fallback) : "", doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           if (!v) {
             if (!fallback) throw missing(ctx, key, doc);
@@ -129,7 +134,8 @@ class ParameterTable {
   // A name that becomes part of file names and CSV column names (a gauge's): letters, digits,
   // '_', '.' and '-' only, so that it can neither leave its folder nor break a CSV header.
   ParameterTable& name_text(std::string key, std::string S::*field, std::string doc) {
-    add(key, "name ([A-Za-z0-9_.-]+)", "", doc,
+    add(
+        key, "name ([A-Za-z0-9_.-]+)", "", doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           if (!v) throw missing(ctx, key, doc);
           const auto text = read_string(*v, ctx, key);
@@ -151,7 +157,8 @@ class ParameterTable {
                          std::vector<std::string> choices, std::string doc) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : " | ") + c;
-    add(key, "one of " + list, quote_toml(fallback), doc,
+    add(
+        key, "one of " + list, quote_toml(fallback), doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           if (!v) {
             s.*field = fallback;
@@ -173,7 +180,8 @@ class ParameterTable {
   // A file path, relative to the case file's folder; written back as an absolute path.
   ParameterTable& path(std::string key, std::filesystem::path S::*field, bool required,
                        std::string doc) {
-    add(key, "path (relative to the case file)", required ? "" : "\"\"", doc,
+    add(
+        key, "path (relative to the case file)", required ? "" : "\"\"", doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           if (!v) {
             if (required) throw missing(ctx, key, doc);
@@ -198,7 +206,8 @@ class ParameterTable {
 
   // A polygon: an array of [x, y] pairs of reals. Absent means empty.
   ParameterTable& points(std::string key, std::vector<Point2> S::*field, std::string doc) {
-    add(key, "array of [x, y]", "[]", doc,
+    add(
+        key, "array of [x, y]", "[]", doc,
         [=](S& s, const toml::value* v, const ReadContext& ctx) {
           (s.*field).clear();
           if (!v) return;
@@ -216,8 +225,8 @@ class ParameterTable {
         [=](const S& s) {
           std::string out = "[";
           for (const auto& p : s.*field)
-            out += (out.size() > 1 ? ", [" : "[") + format_real(p[0]) + ", " + format_real(p[1]) +
-                   "]";
+            out +=
+                (out.size() > 1 ? ", [" : "[") + format_real(p[0]) + ", " + format_real(p[1]) + "]";
           return out + "]";
         });
     return *this;

@@ -35,11 +35,16 @@ for target in "${targets[@]}"; do
   mkdir -p "$build/corpus/$target" "$build/artifacts/$target"
   dict=()
   [[ -f tests/fuzz/$target.dict ]] && dict=(-dict="tests/fuzz/$target.dict")
+  # gmsh holds on to memory across thousands of imports in one process (each input alone takes
+  # 0.2 s and 95 MB; after 8 000 of them the process was at 2 GB and slow): the CAD harness runs
+  # in libFuzzer's fork mode, in children it restarts, still stopping at a crash, timeout or OOM.
+  mode=()
+  [[ $target == bed_profile_cad ]] && mode=(-fork=1 -ignore_crashes=0 -ignore_timeouts=0 -ignore_ooms=0)
   echo "fuzz: $target for ${seconds} s"
   # rss_limit: the parsers read small files; a run that needs more has a leak or a blow-up.
   # timeout: no input of a few hundred bytes may take 20 s.
   if ! "$build/fuzz_$target" "$build/corpus/$target" "tests/fuzz/corpus/$target" "${dict[@]}" \
-    -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=16384 \
+    "${mode[@]}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=16384 \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$target/" 2>"$build/$target.log"; then
     status=1
     echo "fuzz: $target FAILED; the input is in $build/artifacts/$target/, the report in $build/$target.log"

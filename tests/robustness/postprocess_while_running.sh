@@ -32,8 +32,9 @@ import json, os, sys
 import xml.etree.ElementTree as ET
 out = sys.argv[1]
 s = json.load(open(os.path.join(out, "summary.json")))
-sets = ET.parse(os.path.join(out, "particles.pvd")).getroot().findall(".//DataSet")
-missing = [d.get("file") for d in sets if not os.path.isfile(os.path.join(out, d.get("file")))]
+every = ET.parse(os.path.join(out, "particles.pvd")).getroot().findall(".//DataSet")
+sets = [d for d in every if d.get("part") == "0"]  # part 1 is the bed, at every time
+missing = [d.get("file") for d in every if not os.path.isfile(os.path.join(out, d.get("file")))]
 if len(sets) != s["snapshots"] or missing:
     sys.exit(f"pvd lists {len(sets)} files, summary {s['snapshots']} snapshots, missing {missing}")
 print(s["snapshots"], s["status"].replace(" ", "_"))

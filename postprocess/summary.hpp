@@ -1,6 +1,5 @@
 // OUT/summary.json: what a run cost and how well it did, in one small file a script can read.
-// Written with a tiny JSON writer (numbers, strings, null, nested objects and arrays) rather than
-// a new dependency; NaN and missing values become null.
+// Written with nlohmann::json, keys in a fixed order; NaN, infinite and missing values are null.
 #pragma once
 
 #include <cstdint>
@@ -61,27 +60,5 @@ struct SummaryData {
 };
 
 std::string summary_json(const SummaryData& data);
-
-// A minimal streaming JSON writer; keys are written in call order.
-class JsonWriter {
- public:
-  JsonWriter& begin_object(const std::string& key = "");
-  JsonWriter& end_object();
-  JsonWriter& begin_array(const std::string& key = "");
-  JsonWriter& end_array();
-  JsonWriter& value(const std::string& key, double v);  // NaN/inf -> null
-  JsonWriter& value(const std::string& key, std::int64_t v);
-  JsonWriter& value(const std::string& key, const std::string& v);
-  JsonWriter& value(const std::string& key, const std::optional<double>& v);
-  JsonWriter& null(const std::string& key);
-  std::string str() const { return out_ + "\n"; }
-
- private:
-  void key_prefix(const std::string& key);
-  void newline();
-  static std::string quoted(const std::string& s);
-  std::string out_;
-  std::vector<bool> first_;  // per open container: nothing written in it yet
-};
 
 }  // namespace bfsph::post

@@ -12,6 +12,7 @@ packages=(
   libvtk9-dev
   libgtest-dev
   libtoml11-dev libcli11-dev
+  nlohmann-json3-dev  # summary.json, operators.json
   gnuplot-nox
   python3-h5py python3-numpy
   clang libclang-rt-dev  # make fuzz: clang++ with libFuzzer and the sanitizer runtimes

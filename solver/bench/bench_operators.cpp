@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -18,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "bfsph/atomic_file.hpp"
 #include "operators/morris_laplacian.hpp"
 #include "operators/sph2_geometry.hpp"
 
@@ -208,17 +210,9 @@ std::string fmt(double v, const char* f = "%.3e") {
   return buf;
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    if (static_cast<unsigned char>(ch) >= 0x20) out += ch;
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  return std::isfinite(v) ? fmt(v, "%.6e") : "null";
+// JSON has no NaN or infinity: a non-finite result is null.
+nlohmann::ordered_json json_number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
 }  // namespace
@@ -317,29 +311,36 @@ int main(int argc, char** argv) {
   std::cout << out.str();
 
   if (!json_path.empty()) {
-    std::ofstream js(json_path);
-    js << "{\n  \"convergence\": [\n";
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const auto& row = rows[r];
-      js << "    {\"scheme\": " << json_string(row.scheme) << ", \"jitter\": " << row.jitter
-         << ", \"dx\": " << json_number(row.dx) << ", \"lap_l2\": " << json_number(row.lap_l2)
-         << ", \"grad_l2\": " << json_number(row.grad_l2)
-         << ", \"mixed_l2\": " << (row.mixed_l2 ? json_number(*row.mixed_l2) : "null") << "}"
-         << (r + 1 < rows.size() ? "," : "") << "\n";
-    }
-    js << "  ],\n  \"quadratic_exactness_max_rel\": " << json_number(exact) << ",\n";
-    js << "  \"throughput\": [\n";
-    for (std::size_t r = 0; r < tp.size(); ++r)
-      js << "    {\"n\": " << tp[r].n << ", \"stage\": " << json_string(tp[r].stage)
-         << ", \"particles_per_s\": " << json_number(tp[r].particles_per_s) << "}"
-         << (r + 1 < tp.size() ? "," : "") << "\n";
-    js << "  ],\n  \"threads\": " << threads << ",\n";
-    js << "  \"machine\": {\"cpu\": " << json_string(cpu_model())
-       << ", \"hardware_threads\": " << std::thread::hardware_concurrency()
-       << ", \"compiler\": " << json_string(std::string("g++ ") + __VERSION__)
-       << ", \"quick\": " << (quick ? "true" : "false") << "}\n}\n";
-    if (!js) {
-      std::cerr << "error: could not write " << json_path << "\n";
+    // Keys in the order they are set, so the file diffs cleanly against an earlier run's.
+    using Json = nlohmann::ordered_json;
+    Json convergence = Json::array();
+    for (const auto& row : rows)
+      convergence.push_back({{"scheme", row.scheme},
+                             {"jitter", json_number(row.jitter)},
+                             {"dx", json_number(row.dx)},
+                             {"lap_l2", json_number(row.lap_l2)},
+                             {"grad_l2", json_number(row.grad_l2)},
+                             {"mixed_l2", row.mixed_l2 ? json_number(*row.mixed_l2) : Json()}});
+    Json throughput_rows = Json::array();
+    for (const auto& row : tp)
+      throughput_rows.push_back({{"n", row.n},
+                                 {"stage", row.stage},
+                                 {"particles_per_s", json_number(row.particles_per_s)}});
+    Json js;
+    js["convergence"] = std::move(convergence);
+    js["quadratic_exactness_max_rel"] = json_number(exact);
+    js["throughput"] = std::move(throughput_rows);
+    js["threads"] = threads;
+    js["machine"] = {{"cpu", cpu_model()},
+                     {"hardware_threads", std::thread::hardware_concurrency()},
+                     {"compiler", std::string("g++ ") + __VERSION__},
+                     {"quick", quick}};
+    // Whole or not at all (a temporary renamed into place), like every other output.
+    try {
+      bfsph::write_text_atomically(json_path,
+                                   js.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";  // names the file
       return 1;
     }
   }

@@ -1,36 +1,70 @@
-// The hand-written JSON: valid structure, nulls for missing or non-finite numbers, escaping.
+// summary.json: valid JSON with the documented keys in a fixed order, nulls for missing or
+// non-finite numbers, strings escaped.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "summary.hpp"
 
 namespace bfsph::post {
 namespace {
 
-TEST(JsonWriter, NestsAndEscapes) {
-  JsonWriter j;
-  j.begin_object()
-      .value("a", 1.5)
-      .value("n", std::int64_t{3})
-      .value("s", std::string("q\"\\\n"))
-      .value("nan", std::nan(""))
-      .value("none", std::optional<double>{})
-      .begin_array("list")
-      .begin_object()
-      .value("x", 2.0)
-      .end_object()
-      .end_array()
-      .begin_array("empty")
-      .end_array()
-      .end_object();
-  EXPECT_EQ(j.str(),
-            "{\n  \"a\": 1.5,\n  \"n\": 3,\n  \"s\": \"q\\\"\\\\\\n\",\n  \"nan\": null,\n"
-            "  \"none\": null,\n  \"list\": [\n    {\n      \"x\": 2\n    }\n  ],\n"
-            "  \"empty\": []\n}\n");
+using Json = nlohmann::ordered_json;
+
+TEST(SummaryJson, NullsForMissingAndNonFiniteNumbersAndEscapedStrings) {
+  SummaryData d;
+  d.case_name = "q\"\\\n\t\x01 é";  // quote, backslash, newline, tab, a control byte, UTF-8
+  d.run.status = "running or killed";
+  d.first_time = std::numeric_limits<double>::infinity();
+  d.last_time = -std::numeric_limits<double>::infinity();
+  d.density_error_last = std::nan("");
+  GaugeResult g;
+  g.name = "G1";
+  g.x = 0.1;
+  g.max_depth = std::nan("");
+  g.reference_label = "m";
+  g.reference_file = "f.csv";  // no measured point in the simulated range: NaN scores
+  g.comparison = {0, std::nan(""), std::nan("")};
+  g.comparison_top = {0, std::nan(""), std::nan("")};
+  d.gauges.push_back(g);
+  const auto text = summary_json(d);
+  ASSERT_EQ(text.back(), '\n');
+  EXPECT_EQ(text.find("NaN"), std::string::npos) << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+  EXPECT_EQ(text.find("inf"), std::string::npos) << text;
+  const auto j = Json::parse(text);
+  EXPECT_EQ(j["case"], d.case_name);
+  EXPECT_NE(text.find(R"("case": "q\"\\\n\t\u0001 é")"), std::string::npos) << text;
+  for (const char* key :
+       {"first_time_s", "last_time_s", "steps", "process_steps", "wall_seconds",
+        "particle_steps_per_second", "ppe_solve_share", "peak_rss_bytes", "column_width_m"})
+    EXPECT_TRUE(j.at(key).is_null()) << key << "\n" << text;
+  // No fluid particle at the start: no relative change.
+  EXPECT_TRUE(j["volume_drift"]["relative_change"].is_null()) << text;
+  EXPECT_TRUE(j["volume_drift"]["density_error_mean_first"].is_null()) << text;
+  EXPECT_TRUE(j["volume_drift"]["density_error_mean_last"].is_null()) << text;
+  const auto& gauge = j["gauges"].at(0);
+  for (const char* key : {"max_depth_m", "arrival_sim_s", "rmse_m", "mean_diff_m", "rmse_top_m",
+                          "mean_diff_top_m", "arrival_exp_s"})
+    EXPECT_TRUE(gauge.at(key).is_null()) << key << "\n" << text;
+  EXPECT_EQ(gauge["reference_points"], 0);
+  EXPECT_EQ(gauge["x_m"], 0.1);
+  EXPECT_TRUE(j["fronts"].is_array() && j["fronts"].empty()) << text;
+  EXPECT_FALSE(j.contains("cavity")) << text;
 }
 
-TEST(SummaryJson, HasTheDocumentedKeys) {
+TEST(SummaryJson, ABytePastUtf8IsReplacedNotFatal) {
+  SummaryData d;
+  d.run.status = "failed: \xff\xfe at step 3";
+  const auto j = Json::parse(summary_json(d));
+  EXPECT_EQ(j["status"], "failed: \xef\xbf\xbd\xef\xbf\xbd at step 3");  // U+FFFD each
+}
+
+TEST(SummaryJson, HasTheDocumentedKeysInOrder) {
   SummaryData d;
   d.case_name = "c";
   d.run.status = "completed";
@@ -55,6 +89,35 @@ TEST(SummaryJson, HasTheDocumentedKeys) {
         "\"peak_rss_bytes\": 123456789", "\"depth_definition\": \"vol\"", "\"mean_diff_m\": 0.002",
         "\"rmse_top_m\": 0.03", "\"mean_diff_top_m\": 0.025"})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+
+  const auto j = Json::parse(json);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{
+                      "case", "status", "snapshots", "first_time_s", "last_time_s",
+                      "fluid_particles", "steps", "process_steps", "wall_seconds",
+                      "particle_steps_per_second", "ppe_solve_share", "peak_rss_bytes",
+                      "volume_drift", "gauge_depth_note", "gauges", "column_width_m", "fronts"}));
+  // Counts are integers, measured values numbers.
+  EXPECT_TRUE(j["fluid_particles"].is_number_integer());
+  EXPECT_TRUE(j["steps"].is_number_integer());
+  EXPECT_TRUE(j["peak_rss_bytes"].is_number_integer());
+  EXPECT_TRUE(j["gauges"][0]["reference_points"].is_number_integer());
+  EXPECT_TRUE(j["wall_seconds"].is_number_float());
+  EXPECT_EQ(j["wall_seconds"], 2.0);
+  EXPECT_EQ(j["particle_steps_per_second"], 500.0);
+  EXPECT_EQ(j["volume_drift"]["relative_change"], 0.0);
+  EXPECT_EQ(j["fronts"][0]["reference_label"], "k");
+  EXPECT_EQ(j["fronts"][0]["mean_diff_Z"], -0.01);
+}
+
+TEST(SummaryJson, NumbersKeepFullPrecision) {
+  SummaryData d;
+  d.run.wall_seconds = 1.0 / 3.0;
+  d.density_error_first = 1.2345678901234567e-7;
+  const auto j = Json::parse(summary_json(d));
+  EXPECT_EQ(j["wall_seconds"].get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(j["volume_drift"]["density_error_mean_first"].get<double>(), 1.2345678901234567e-7);
 }
 
 TEST(SummaryJson, TheRateOfARestartedRunDividesItsLastProcessSteps) {

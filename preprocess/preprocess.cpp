@@ -306,8 +306,9 @@ bool numbered(const std::string& name, const std::string& prefix, const std::str
 std::vector<fs::path> run_results(const fs::path& out) {
   std::vector<fs::path> found;
   std::error_code ec;
-  for (const char* name : {"run.h5", "checkpoint.h5", "solve.log", "particles.pvd", "gauges.csv",
-                           "front.csv", "cavity_energy.csv", "summary.json"})
+  for (const char* name :
+       {"run.h5", "checkpoint.h5", "solve.log", "particles.pvd", "gauges.csv", "surface.csv",
+        "probes.csv", "front.csv", "cavity_energy.csv", "summary.json"})
     if (fs::is_regular_file(out / name, ec)) found.push_back(out / name);
   const auto in_folder = [&](const char* folder, const auto& is_result) {
     if (!fs::is_directory(out / folder, ec)) return;
@@ -383,7 +384,7 @@ void require_outputs_apart_from_inputs(const CaseConfig& c, const fs::path& out)
     static const std::set<std::string> files = {
         "case.h5",           "case.resolved.toml", "bottom.csv",    "initial.vtu", "run.h5",
         "checkpoint.h5",     "solve.log",          "particles.pvd", "gauges.csv",  "front.csv",
-        "cavity_energy.csv", "summary.json",       ".lock"};
+        "cavity_energy.csv", "summary.json",       ".lock",         "surface.csv", "probes.csv"};
     const bool clash = (single && files.count(first)) ||
                        (!single && (first == "snapshots" || first == "vtk" || first == "plots"));
     if (clash)

@@ -4,7 +4,7 @@ E = sum_i m_i (|u_i|^2 / 2 + g (y_i - y_ref)), m_i = rho V_i with the fluid part
 case.h5 (constant: the Jacobian is 1), y_ref the lowest bed point, against E(0); and the fluid
 particle count. Prints one line per snapshot (every `every`) and a verdict line:
   max (E - E0)/E0 over the run (target <= +1 %), particles lost.
-The solver checks the same E every step (guard.energy_gain) and logs it in solve.log; this reads
+The solver checks the same E every step (guard.energy_gain) into run.h5 /monitors/energy; this reads
 it back from the snapshots, for any run.
 Usage: conservation.py OUT [every=10]"""
 import os

@@ -5,7 +5,7 @@ Usage: hard_cases.py [--runs runs] [--out reports] CASE...   (what `make hard-ca
 
 Per run: particles, how it ended (run.h5 status: completed, or the guard or blow-up that stopped
 it), simulated time reached, wall time, and the targets of issue #7 measured from the snapshots:
-max (E - E0)/E0 over every step (the solver's own check, solve.log; over the snapshots with
+max (E - E0)/E0 over every step (the solver's own check, run.h5 /monitors; over the snapshots with
 scripts/conservation.py for runs from before it), mean interior C/C0 - 1 at the last snapshot
 (summary.json), fluid particles kept, lowest fluid zeta (no particle below the bed) and the PPE
 iterations against ppe.max_iterations (every step converged if the run did not stop on it).
@@ -35,12 +35,13 @@ def ppe_iterations(folder):
 
 
 def solver_energy_max(folder):
-    """max (E - E0)/E0 over every step, from the solver's last conservation line in solve.log."""
+    """max (E - E0)/E0 over every step, as the solver's guard checked it (run.h5
+    /monitors/energy/relative_change); None for a run.h5 without it."""
     try:
-        with open(os.path.join(folder, "solve.log")) as f:
-            found = re.findall(r"energy [+-][0-9.e+-]+ % of E\(0\) \(max ([+-][0-9.e+-]+) %", f.read())
-        return float(found[-1]) / 100 if found else None
-    except OSError:
+        with h5py.File(os.path.join(folder, "run.h5"), "r") as f:
+            e = np.asarray(f["monitors/energy/relative_change"][()])
+        return float(np.nanmax(e)) if e.size and np.isfinite(e).any() else None
+    except (OSError, KeyError):
         return None
 
 
@@ -53,7 +54,7 @@ def row(folder):
     res = run["resolved"] or {}
     guard = res.get("guard", {})
     history = energy_history(folder) if os.path.isdir(os.path.join(folder, "snapshots")) else []
-    # every step (solve.log) when the solver logged it, else the snapshots
+    # every step (run.h5 /monitors) when the solver recorded it, else the snapshots
     e_max = solver_energy_max(folder)
     if e_max is None:
         e_max = max((h[3] for h in history), default=None)
@@ -64,7 +65,8 @@ def row(folder):
     it = ppe_iterations(folder)
     it_max = res.get("ppe", {}).get("max_iterations")
     dx = run["dx"]
-    # the cause without the budget (solve.log has it) and without the time (its own column)
+    # the cause without the budget (run.h5 /monitors/energy has it) and without the time (its own
+    # column)
     status = re.sub(r" \(only to t = [^)]*\)$", "", run["status"])
     status = status.split(": the scheme is adding energy")[0].replace("|", "\\|")
     reached = history[-1][0] if history else None

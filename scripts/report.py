@@ -62,27 +62,29 @@ def read_toml(path):
         return None
 
 
-PART_START_RE = re.compile(r"\b(?P<re>re)?start at t = .*?(?:, (?P<threads>\d+) threads)?$")
-PART_END_RE = re.compile(r"after (?P<steps>\d+) steps in this run \((?P<wall>[0-9.]+) s wall")
-
-
-def solve_log_parts(path):
-    """The solve processes of the run solve.log records, in order: [{threads, steps, wall}], steps
-    and wall None for a part without its end line (killed, or still running). A fresh start into
-    the same folder appends to the log: the run is what follows its last fresh start."""
-    parts = []
+def run_parts(path):
+    """The solve processes of a run, in order, from run.h5 /monitors/processes:
+    [{threads, steps, wall}]; [] for a run.h5 without them (or none)."""
+    if not os.path.exists(path):
+        return []
     try:
-        lines = open(path, errors="replace").read().splitlines()
-    except OSError:
-        return parts
-    for line in lines:
-        if m := PART_START_RE.search(line):
-            if not m["re"]:
-                parts = []
-            parts.append({"threads": int(m["threads"]) if m["threads"] else None,
-                          "steps": None, "wall": None})
-        elif (m := PART_END_RE.search(line)) and parts and parts[-1]["wall"] is None:
-            parts[-1].update(steps=int(m["steps"]), wall=float(m["wall"]))
+        import h5py
+        with h5py.File(path, "r") as f:
+            if "monitors/processes/steps" not in f:
+                return []
+            g = f["monitors/processes"]
+            parts = [{"start": int(k), "threads": int(t), "steps": int(n), "wall": float(w)}
+                     for k, t, n, w in zip(g["start_step"][()], g["threads"][()], g["steps"][()],
+                                           g["wall_seconds"][()])]
+    except Exception:  # a run still being written or a corrupt file: report, do not fail
+        return []
+    # A process killed before its end (SIGKILL, a machine that went down) left no record: the next
+    # one starts past where the last record ended. Its wall time is not known.
+    reached = 0
+    for p in parts:
+        if p["start"] > reached:
+            p["wall"] = None
+        reached = p["start"] + p["steps"]
     return parts
 
 
@@ -136,10 +138,10 @@ def read_run(folder):
     for key in ("fluid_particles", "steps", "wall_seconds", "particle_steps_per_second",
                 "ppe_solve_share", "last_time_s"):
         run[key] = s.get(key)
-    # run.h5 times only the last process of a restarted run: the whole run's time is the sum of
-    # the parts solve.log records.
-    parts = solve_log_parts(os.path.join(folder, "solve.log"))
-    if len(parts) > 1:
+    # run.h5's root attributes time only the last process of a restarted run: the whole run's
+    # time is the sum of its processes' records.
+    parts = run_parts(os.path.join(folder, "run.h5"))
+    if len(parts) > 1 or any(p["wall"] is None for p in parts):
         threads = sorted({p["threads"] for p in parts if p["threads"] is not None})
         run["threads"] = "/".join(map(str, threads)) if threads else None
         if all(p["wall"] is not None for p in parts) and run["fluid_particles"]:
@@ -148,11 +150,11 @@ def read_run(folder):
                                                 sum(p["steps"] for p in parts) /
                                                 max(1e-9, run["wall_seconds"]))
             run["notes"].append(f"restarted from a checkpoint: wall time of the {len(parts)} "
-                                "parts in solve.log summed (steps redone after a restart count)")
+                                "parts in run.h5 summed (steps redone after a restart count)")
         else:
             run["wall_seconds"] = run["particle_steps_per_second"] = None
-            run["notes"].append("restarted from a checkpoint; a part has no summary line (killed, "
-                                "or still running): wall time of the whole run not known")
+            run["notes"].append("restarted from a checkpoint; a process left no record (killed): "
+                                "wall time of the whole run not known")
     run["ok"] = run["status"] == "completed"
     if run["t_end"] and run["last_time_s"] is not None \
             and run["last_time_s"] < run["t_end"] * (1 - 1e-9):

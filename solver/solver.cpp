@@ -112,7 +112,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
   const auto identity = run_identity(case_data_);
   if (options_.restart) {
     state_ = read_checkpoint(checkpoint_path(options_.out_dir));
-    step_log_ = read_checkpoint_log(checkpoint_path(options_.out_dir));
+    step_log_ = read_checkpoint_log(checkpoint_path(options_.out_dir), StepMonitors::layout());
     check_run_file(options_.out_dir);
     // Under the [time] of case.h5 as it is now, not only as the checkpoint's run had it: a run
     // that completed holds end + 1 there, and continued to a later time.end it wrote no snapshot
@@ -231,6 +231,9 @@ RunOutcome Solver::time_loop() {
     write_run_file(options_.out_dir, case_data_, case_data_.resolved_toml, omp_get_max_threads());
     write_snapshot_if_due();
   }
+  // A restart adds its record to those of the processes before it.
+  if (options_.restart) processes_ = read_process_records(options_.out_dir);
+  processes_.push_back(begin_process_record(state_.step, state_.time, omp_get_max_threads()));
   log_.line(std::string(options_.restart ? "restart" : "start") +
             " at t = " + std::to_string(state_.time) + " s, step " + std::to_string(state_.step) +
             ", " + std::to_string(state_.particles.size()) + " particles, " +
@@ -287,6 +290,10 @@ void Solver::step() {
   choose_next_time_step(dt);
   check_for_blow_up(dt);
   step_log_.add(state_.step, state_.time, dt, last_ppe_.iterations, last_ppe_.residual);
+  energy_budget_.add(step_budget_);
+  monitors_.record(step_log_, energy_checked_ ? energy_gain_ : std::nan(""), density_drift_,
+                   {step_budget_, wall_corrections_, bed_contacts_, collisions_, ppe_rows_replaced_,
+                    viscous_rows_limited_, reorderings_});
   timers_.end_step();
   const double elapsed = std::max(1e-9, wall_seconds() - wall_start_);
   progress_.update(state_.time, config_.time.end, state_.step, dt, last_ppe_.iterations,
@@ -377,6 +384,7 @@ void Solver::check_conservation() {
   const auto& g = config_.guard;
   // Every sub-step's budget term is measured from here on (kinetic_change).
   kinetic_ = kinetic_energy(pa.kind, volume_, constants_.rho, pa.u, pa.v);
+  step_budget_ = {};
   if (energy_checked_) {
     const double e = kinetic_ + potential_energy(pa.kind, volume_, constants_.rho, constants_.g,
                                                  bed_.y, energy_y_ref_);
@@ -458,7 +466,7 @@ void Solver::predict(double dt) {
       v_star_[i] += dt * scratch_b_[i];
     }
   }
-  energy_budget_.viscosity += kinetic_change(u_star_, v_star_);
+  step_budget_.viscosity += kinetic_change(u_star_, v_star_);
   // Wall and dummy particles take the mirrored predicted velocity of their fluid neighbours, as in
   // the viscous term: with u* = 0 there, fluid sliding along the bed sees a no-slip wall, and at a
   // surge tip (wall ahead of and below the fluid, none above) the corrected gradient of that step
@@ -564,7 +572,7 @@ void Solver::correct(double dt) {
                            config_.ppe.limit_extrema};
   correct_velocity(transformed_, in, dpdx_, dpdy_, scratch_a_, scratch_b_, pa.u, pa.v);
   // The move carries the new velocity's potential energy, ρVg v Δt: gravity's work cancels.
-  energy_budget_.pressure +=
+  step_budget_.pressure +=
       kinetic_change(pa.u, pa.v) +
       potential_energy_change(pa.kind, volume_, constants_.rho, constants_.g * dt, pa.v, {}, {});
   if (config_.collision.distance > 0) {
@@ -572,11 +580,11 @@ void Solver::correct(double dt) {
                                   config_.collision.distance * constants_.dx,
                                   config_.collision.restitution};
     collisions_ += pair_collision(neighbours_, collide, scratch_a_, scratch_b_, pa.u, pa.v);
-    energy_budget_.collision += kinetic_change(pa.u, pa.v);
+    step_budget_.collision += kinetic_change(pa.u, pa.v);
   }
   bed_contacts_ +=
       bed_contact(pa.kind, state_.free_surface, pa.zeta, bed_.dh, 0.5 * constants_.dx, pa.u, pa.v);
-  energy_budget_.bed_contact += kinetic_change(pa.u, pa.v);
+  step_budget_.bed_contact += kinetic_change(pa.u, pa.v);
 }
 
 void Solver::shift_and_move(double dt) {
@@ -594,13 +602,13 @@ void Solver::shift_and_move(double dt) {
     particle_shifting(geometry_.gradient(), surface_, in, shift_xi_, shift_zeta_, pa.u, pa.v,
                       scratch_a_, scratch_b_, scratch_c_, scratch_d_);
   }
-  energy_budget_.shifting += kinetic_change(pa.u, pa.v) +
-                             potential_energy_change(pa.kind, volume_, constants_.rho, constants_.g,
-                                                     shift_zeta_, bed_.dh, shift_xi_);
+  step_budget_.shifting += kinetic_change(pa.u, pa.v) +
+                           potential_energy_change(pa.kind, volume_, constants_.rho, constants_.g,
+                                                   shift_zeta_, bed_.dh, shift_xi_);
   const auto moved = move_particles(pa.kind, bed_.dh, shift_xi_, shift_zeta_, constants_, dt, pa.xi,
                                     pa.zeta, pa.u, pa.v);
   wall_corrections_ += moved.wall_corrections;
-  energy_budget_.wall_clamp += kinetic_change(pa.u, pa.v);
+  step_budget_.wall_clamp += kinetic_change(pa.u, pa.v);
   if (moved.escaped >= 0) fail("particle left the domain: " + moved.escape_cause, moved.escaped);
 }
 
@@ -695,6 +703,11 @@ void Solver::finish(const std::string& status) {
   summary.phase_step_seconds = timers_.step_seconds();
   summary.step_wall_seconds = timers_.step_wall_seconds();
   summary.log = step_log_;
+  if (processes_.empty())  // stopped before its first step
+    processes_.push_back(begin_process_record(state_.step, state_.time, omp_get_max_threads()));
+  processes_.back().steps = steps_this_run_;
+  processes_.back().wall_seconds = summary.wall_seconds;
+  summary.processes = processes_;
   finish_run_file(options_.out_dir, summary);
   std::ostringstream os;
   os << status << " at t = " << state_.time << " s after " << steps_this_run_

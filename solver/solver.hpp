@@ -12,6 +12,7 @@
 #include "io/progress.hpp"
 #include "io/run_files.hpp"
 #include "io/solve_log.hpp"
+#include "monitors/step_monitors.hpp"
 #include "operators/morris_laplacian.hpp"
 #include "operators/neighbour_list.hpp"
 #include "operators/sph2_geometry.hpp"
@@ -112,7 +113,8 @@ class Solver {
   double speed_limit_ = 0;      // guard.speed_factor × free-fall speed; 0 = not checked
   double energy_gain_ = 0, energy_gain_max_ = 0, density_drift_ = 0;
   bool energy_warned_ = false, density_warned_ = false;
-  EnergyBudget energy_budget_;
+  EnergyBudget energy_budget_;  // this process's, the sum of the steps'
+  EnergyBudget step_budget_;    // this step's work by sub-step (the energy monitor's row)
   // The fluid's kinetic energy as the last sub-step left it (set at the start of each step, in
   // check_conservation); kinetic_change measures (u, v) against it and moves it on, so each
   // velocity field is summed once per step.
@@ -143,6 +145,8 @@ class Solver {
   Progress progress_;
   SolveLog log_;
   StepLog step_log_;
+  StepMonitors monitors_;
+  std::vector<ProcessRecord> processes_;  // of this run: earlier processes, then this one
   double wall_start_ = 0, last_checkpoint_wall_ = 0;
   std::int64_t steps_this_run_ = 0;
 };

@@ -148,13 +148,27 @@ class Run:
 
     @property
     def monitors(self):
-        """run.h5 /monitors as {group: {series: array}}; {} for a run that has none."""
+        """run.h5 /monitors as {group: {series: array}}; {} for a run that has none. Per step:
+        energy (relative_change, interior_density_drift and each sub-step's work in J/m: their
+        cumulative sums are the energy budget) and devices (how often each acted); per process of
+        the run: processes (start_step, steps, threads, wall_seconds, and started, version,
+        commit, host as lists of str)."""
+        def value(dataset):
+            v = dataset[()]
+            return _decoded(v).split("\n") if dataset.dtype.kind == "S" else v
+
         def read():
             with h5py.File(self._file("run.h5"), "r") as f:
                 if "monitors" not in f:
                     return {}
-                return {name: {k: v[()] for k, v in g.items()} for name, g in f["monitors"].items()}
+                return {name: {k: value(v) for k, v in g.items()}
+                        for name, g in f["monitors"].items()}
         return self._once("monitors", read)
+
+    def units(self, monitor, series):
+        """The unit of a monitor's series ("J/m", "1", "count", "s")."""
+        with h5py.File(self._file("run.h5"), "r") as f:
+            return _decoded(f["monitors"][monitor][series].attrs.get("unit", b""))
 
     # ---- snapshots -----------------------------------------------------------------------------
     def snapshot_files(self, every=1):

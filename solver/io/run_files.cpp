@@ -1,7 +1,10 @@
 #include "io/run_files.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -150,6 +153,11 @@ RunStart read_start(const H5File& file) {
   return s;
 }
 
+template <class... Sizes>
+bool all_equal(std::size_t n, Sizes... sizes) {
+  return ((sizes == n) && ...);
+}
+
 std::string join_lines(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t k = 0; k < names.size(); ++k) {
@@ -175,7 +183,118 @@ StepLog StepLog::first(std::size_t n) const {
   const auto head = [n](const auto& v) {
     return std::decay_t<decltype(v)>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
   };
-  return {head(step), head(time), head(dt), head(ppe_iterations), head(ppe_residual)};
+  StepLog out{head(step), head(time), head(dt), head(ppe_iterations), head(ppe_residual), monitors};
+  for (auto& m : out.monitors)
+    for (auto& column : m.values) column.resize(std::min(n, column.size()));
+  return out;
+}
+
+ProcessRecord begin_process_record(std::int64_t start_step, double start_time, int threads) {
+  ProcessRecord r;
+  r.start_step = start_step;
+  r.start_time = start_time;
+  r.threads = threads;
+  r.started = utc_timestamp();
+  r.version = version();
+  r.commit = commit();
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  r.host = host;
+  return r;
+}
+
+namespace {
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto end = text.find('\n', start);
+    out.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+void write_step_log(H5File& file, const StepLog& log) {
+  file.write("/log/step", log.step);
+  file.write("/log/time", log.time);
+  file.write("/log/dt", log.dt);
+  file.write("/log/ppe_iterations", log.ppe_iterations);
+  file.write("/log/ppe_residual", log.ppe_residual);
+  for (const auto& m : log.monitors) {
+    if (m.values.size() != m.columns.size() || m.units.size() != m.columns.size())
+      throw std::invalid_argument("monitor " + m.name + ": columns, units and values disagree");
+    for (std::size_t k = 0; k < m.columns.size(); ++k) {
+      if (m.values[k].size() != log.size())
+        throw std::invalid_argument("monitor " + m.name + "/" + m.columns[k] + ": " +
+                                    std::to_string(m.values[k].size()) + " rows for " +
+                                    std::to_string(log.size()) + " steps");
+      const auto path = "/monitors/" + m.name + "/" + m.columns[k];
+      file.write(path, m.values[k]);
+      file.set_attribute(path, "unit", m.units[k]);
+    }
+  }
+}
+
+void write_process_records(H5File& file, const std::vector<ProcessRecord>& records) {
+  if (records.empty()) return;
+  std::vector<std::int64_t> start_step, steps, threads;
+  std::vector<double> start_time, wall;
+  std::vector<std::string> started, versions, commits, hosts;
+  for (const auto& r : records) {
+    start_step.push_back(r.start_step);
+    steps.push_back(r.steps);
+    threads.push_back(r.threads);
+    start_time.push_back(r.start_time);
+    wall.push_back(r.wall_seconds);
+    started.push_back(r.started);
+    versions.push_back(r.version);
+    commits.push_back(r.commit);
+    hosts.push_back(r.host);
+  }
+  const std::string g = "/monitors/processes/";
+  file.write(g + "start_step", start_step);
+  file.write(g + "start_time", start_time);
+  file.write(g + "steps", steps);
+  file.write(g + "threads", threads);
+  file.write(g + "wall_seconds", wall);
+  file.set_attribute(g + "start_time", "unit", std::string("s"));
+  file.set_attribute(g + "wall_seconds", "unit", std::string("s"));
+  // Text, one line per process (the HDF5 text layer holds scalar strings only).
+  file.write_text(g + "started", join_lines(started));
+  file.write_text(g + "version", join_lines(versions));
+  file.write_text(g + "commit", join_lines(commits));
+  file.write_text(g + "host", join_lines(hosts));
+}
+
+}  // namespace
+
+std::vector<ProcessRecord> read_process_records(const fs::path& out_dir) {
+  const auto path = run_file_path(out_dir);
+  if (!fs::exists(path)) return {};
+  const auto file = H5File::open_read(path);
+  const std::string g = "/monitors/processes/";
+  if (!file.exists(g + "start_step")) return {};
+  const auto start_step = file.read_int64(g + "start_step");
+  const auto start_time = file.read_doubles(g + "start_time");
+  const auto steps = file.read_int64(g + "steps");
+  const auto threads = file.read_int64(g + "threads");
+  const auto wall = file.read_doubles(g + "wall_seconds");
+  const auto started = split_lines(file.read_text(g + "started"));
+  const auto versions = split_lines(file.read_text(g + "version"));
+  const auto commits = split_lines(file.read_text(g + "commit"));
+  const auto hosts = split_lines(file.read_text(g + "host"));
+  const auto n = start_step.size();
+  if (!all_equal(n, start_time.size(), steps.size(), threads.size(), wall.size(), started.size(),
+                 versions.size(), commits.size(), hosts.size()))
+    throw InputError(path.string() + ": the /monitors/processes records have different lengths");
+  std::vector<ProcessRecord> out(n);
+  for (std::size_t k = 0; k < n; ++k)
+    out[k] = {start_step[k], steps[k],    threads[k], start_time[k], wall[k],
+              started[k],    versions[k], commits[k], hosts[k]};
+  return out;
 }
 
 void write_run_file(const fs::path& out_dir, const CaseData& case_data,
@@ -299,11 +418,8 @@ void finish_run_file(const fs::path& out_dir, const RunSummary& summary) {
       file.write("/timing/step_seconds/" + summary.phase_names[k], summary.phase_step_seconds[k]);
     if (!summary.phase_step_seconds.empty())
       file.write("/timing/step_wall_seconds", summary.step_wall_seconds);
-    file.write("/log/step", log.step);
-    file.write("/log/time", log.time);
-    file.write("/log/dt", log.dt);
-    file.write("/log/ppe_iterations", log.ppe_iterations);
-    file.write("/log/ppe_residual", log.ppe_residual);
+    write_step_log(file, log);
+    write_process_records(file, summary.processes);
     file.close();
   });
 }
@@ -322,11 +438,6 @@ void check_state_shape(const SolverState& state) {
     throw std::invalid_argument("SolverState: free_surface has " +
                                 std::to_string(state.free_surface.size()) + " entries for " +
                                 std::to_string(n) + " particles");
-}
-
-template <class... Sizes>
-bool all_equal(std::size_t n, Sizes... sizes) {
-  return ((sizes == n) && ...);
 }
 
 }  // namespace
@@ -452,11 +563,7 @@ void write_checkpoint(const fs::path& out_dir, const SolverState& state, const S
     file.write("/free_surface", state.free_surface);
     file.write("/accel_x", state.accel_x);
     file.write("/accel_y", state.accel_y);
-    file.write("/log/step", log.step);
-    file.write("/log/time", log.time);
-    file.write("/log/dt", log.dt);
-    file.write("/log/ppe_iterations", log.ppe_iterations);
-    file.write("/log/ppe_residual", log.ppe_residual);
+    write_step_log(file, log);
     file.close();
   });
 }
@@ -498,7 +605,7 @@ SolverState read_checkpoint(const fs::path& path) {
   return s;
 }
 
-StepLog read_checkpoint_log(const fs::path& path) {
+StepLog read_checkpoint_log(const fs::path& path, const std::vector<MonitorSeries>& layout) {
   const auto file = H5File::open_read(path);
   require_format(file, checkpoint_format, checkpoint_version);
   StepLog log;
@@ -511,6 +618,19 @@ StepLog read_checkpoint_log(const fs::path& path) {
   if (!all_equal(log.step.size(), log.time.size(), log.dt.size(), log.ppe_iterations.size(),
                  log.ppe_residual.size()))
     throw InputError(path.string() + ": the /log arrays have different lengths");
+  for (const auto& m : layout) {
+    MonitorSeries series{m.name, m.columns, m.units, {}};
+    for (const auto& column : m.columns) {
+      const auto name = "/monitors/" + m.name + "/" + column;
+      auto values = file.exists(name) ? file.read_doubles(name)
+                                      : std::vector<double>(log.size(), std::nan(""));
+      if (values.size() != log.size())
+        throw InputError(path.string() + ": " + name + " has " + std::to_string(values.size()) +
+                         " rows for " + std::to_string(log.size()) + " steps");
+      series.values.push_back(std::move(values));
+    }
+    log.monitors.push_back(std::move(series));
+  }
   return log;
 }
 

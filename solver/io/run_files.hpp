@@ -68,17 +68,42 @@ void require_same_run(const std::filesystem::path& file, const std::string& foun
 // taken for one of this run. Returns how many files were removed.
 std::size_t clear_previous_run(const std::filesystem::path& out_dir);
 
-// Per-step history, one entry per completed step, all five arrays the same length.
+// One monitor's series: a row per completed step, named columns with their units. run.h5 holds
+// them as /monitors/<name>/<column> (float64, attribute "unit"), the checkpoint too, so that a
+// restarted run continues them.
+struct MonitorSeries {
+  std::string name;
+  std::vector<std::string> columns, units;
+  std::vector<std::vector<double>> values;  // by column
+  std::size_t size() const { return values.empty() ? 0 : values.front().size(); }
+};
+
+// Per-step history, one entry per completed step, all five arrays (and every monitor's columns)
+// the same length.
 struct StepLog {
   std::vector<std::int64_t> step;
   std::vector<double> time, dt;
   std::vector<std::int32_t> ppe_iterations;
   std::vector<double> ppe_residual;
+  std::vector<MonitorSeries> monitors;
 
   void add(std::int64_t step_, double time_, double dt_, int ppe_iterations_, double ppe_residual_);
   std::size_t size() const { return step.size(); }
   StepLog first(std::size_t n) const;  // the first n entries
 };
+
+// One process of a run (a restarted run has several): run.h5 /monitors/processes.
+struct ProcessRecord {
+  std::int64_t start_step = 0, steps = 0, threads = 0;
+  double start_time = 0, wall_seconds = 0;
+  std::string started, version, commit, host;
+};
+
+// This process's record, begun now: start step and time, threads, UTC start, version, commit and
+// host name.
+ProcessRecord begin_process_record(std::int64_t start_step, double start_time, int threads);
+// The records run.h5 holds ({} for none, or a run.h5 written before they were kept).
+std::vector<ProcessRecord> read_process_records(const std::filesystem::path& out_dir);
 
 struct RunSummary {
   std::int64_t steps = 0;            // the run's last step (a restarted run counts from step 0)
@@ -95,6 +120,7 @@ struct RunSummary {
   std::vector<std::vector<double>> phase_step_seconds;  // PhaseTimers::step_seconds(), ditto
   std::vector<double> step_wall_seconds;                // PhaseTimers::step_wall_seconds()
   StepLog log;
+  std::vector<ProcessRecord> processes;  // every process of the run so far, this one last
 };
 
 // Rewrites OUT/run.h5 (atomically) with what write_run_file put there plus attributes steps,
@@ -152,6 +178,9 @@ SolverState read_checkpoint(const std::filesystem::path& path);
 
 // The per-step log stored with a checkpoint; empty for a checkpoint without one. Throws
 // InputError naming the file if its arrays disagree in length.
-StepLog read_checkpoint_log(const std::filesystem::path& path);
+// `layout`: the monitors to read back (their names, columns and units; values ignored). A column
+// the checkpoint lacks (written before that monitor existed) is NaN for its steps.
+StepLog read_checkpoint_log(const std::filesystem::path& path,
+                            const std::vector<MonitorSeries>& layout = {});
 
 }  // namespace bfsph::solver

@@ -36,6 +36,14 @@ struct EnergyBudget {
   double total() const {
     return viscosity + pressure + bed_contact + collision + shifting + wall_clamp;
   }
+  void add(const EnergyBudget& o) {
+    viscosity += o.viscosity;
+    pressure += o.pressure;
+    bed_contact += o.bed_contact;
+    collision += o.collision;
+    shifting += o.shifting;
+    wall_clamp += o.wall_clamp;
+  }
   std::string describe() const;  // one line: "pressure +1.2, shifting ..."
 };
 

@@ -58,6 +58,11 @@ class PythonReaderTest(unittest.TestCase):
         self.assertEqual(len(run.surface["t_s"]), 6 * 39)  # 0.584 m at dx = 0.0146: 39 stations
         self.assertEqual(run.bed.x.shape, run.bed.h.shape)
         self.assertEqual([s.time for s in run.snapshots(every=4)], [0.0, 0.04, 0.05])
+        m = run.monitors
+        self.assertEqual(len(m["energy"]["pressure_work"]), len(run.log.step))
+        self.assertEqual(run.units("energy", "pressure_work"), "J/m")
+        self.assertEqual(m["processes"]["commit"], [run.attributes["bfsph_commit"]])
+        self.assertEqual(list(m["processes"]["steps"]), [run.attributes["steps"]])
 
     def test_a_folder_that_is_not_a_run_is_named(self):
         with self.assertRaisesRegex(FileNotFoundError, "no case.h5"):

@@ -41,31 +41,21 @@ class ReportTest(unittest.TestCase):
             with open(os.path.join(runs, name, "summary.json"), "w") as f:
                 json.dump(s, f)
         os.makedirs(os.path.join(runs, "flume-0.005-t1"))  # preprocessed at most: no summary
-        # Runs continued from their checkpoint: run.h5 timed only the last part.
-        for name, log in [
-                ("basin-0.1-t1",  # after an older, failed run into the same folder
-                 "2025-12-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles, 1 threads\n"
-                 "2025-12-01T00:00:09Z failed: NaN at t = 0.1 s after 9 steps in this run "
-                 "(900.0 s wall, 1e3 particle-steps/s); wall corrections 0\n"
-                 "2026-01-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles, 2 threads\n"
-                 "2026-01-01T00:00:59Z interrupted at t = 0.5 s after 40 steps in this run "
-                 "(30.0 s wall, 1e3 particle-steps/s); wall corrections 0\n"
-                 "2026-01-01T00:01:00Z restart at t = 0.500000 s, step 40, 600 particles, "
-                 "1 threads\n"
-                 "2026-01-01T00:02:00Z completed at t = 1 s after 40 steps in this run "
-                 "(1.0 s wall, 2e4 particle-steps/s); wall corrections 0\n"),
-                ("basin-0.2-t1",  # the first part was killed: no end line
-                 "2026-01-01T00:00:00Z start at t = 0.000000 s, step 0, 600 particles, 2 threads\n"
-                 "2026-01-01T00:01:00Z restart at t = 0.500000 s, step 40, 600 particles, "
-                 "2 threads\n"
-                 "2026-01-01T00:02:00Z completed at t = 1 s after 40 steps in this run "
-                 "(1.0 s wall, 2e4 particle-steps/s); wall corrections 0\n")]:
+        # Runs continued from their checkpoint: run.h5's attributes time only the last part; its
+        # /monitors/processes records every process (start step, steps, threads, wall time).
+        import h5py
+        for name, processes in [
+                ("basin-0.1-t1", [(0, 40, 2, 30.0), (40, 40, 1, 1.0)]),
+                # the first part was killed: no record, the restart starts past step 0
+                ("basin-0.2-t1", [(40, 40, 2, 1.0)])]:
             os.makedirs(os.path.join(runs, name))
             with open(os.path.join(runs, name, "summary.json"), "w") as f:
                 json.dump(summary("basin", 500, 80, 1.0, 0.02,
                                   rmse_top=0.03 if name == "basin-0.1-t1" else None), f)
-            with open(os.path.join(runs, name, "solve.log"), "w") as f:
-                f.write(log)
+            with h5py.File(os.path.join(runs, name, "run.h5"), "w") as f:
+                g = f.create_group("monitors/processes")
+                for k, key in enumerate(("start_step", "steps", "threads", "wall_seconds")):
+                    g[key] = [p[k] for p in processes]
         for case in ("flume", "unrun_case", "cavity"):
             os.makedirs(os.path.join(geo, case))
             open(os.path.join(geo, case, "case.toml"), "w").close()
@@ -136,13 +126,13 @@ class ReportTest(unittest.TestCase):
         # 500 fluid particles x (40 + 40) steps / (30 + 1) s
         self.assertEqual((particles, steps, wall, threads, rate, status),
                          ("500", "80", "31.0", "1/2", "1 290", "completed"))
-        self.assertIn("wall time of the 2 parts in solve.log summed", metric)
+        self.assertIn("wall time of the 2 parts in run.h5 summed", metric)
 
     def test_a_restart_after_a_killed_part_shows_no_wall_time(self):
         _, _, _, particles, steps, wall, threads, rate, _, status, metric, _ = \
             self.row("basin-0.2-t1")
         self.assertEqual((particles, steps, wall, threads, rate), ("500", "80", "—", "2", "—"))
-        self.assertIn("a part has no summary line", metric)
+        self.assertIn("a process left no record", metric)
         with open(os.path.join(self.out, "plots", "basin.dat")) as f:  # basin-0.1's points alone
             points = [l.split() for l in f if l.strip() and not l.startswith("#")]
         self.assertEqual(points, [["31", "0.02", "0.1"], ["31", "0.03", "0.1"]])  # vol, top

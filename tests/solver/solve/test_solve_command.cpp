@@ -16,6 +16,7 @@
 #include <iomanip>
 #include <iterator>
 #include <limits>
+#include <numeric>
 #include <regex>
 #include <string>
 #include <thread>
@@ -60,11 +61,15 @@ std::string solve_log(const fs::path& out) {
   return {std::istreambuf_iterator<char>(log), {}};
 }
 
-// A count from the end-of-run line of solve.log ("pair collisions 12, ..."); -1 if absent.
-long logged_count(const fs::path& out, const std::string& label) {
-  std::smatch m;
-  const auto text = solve_log(out);
-  return std::regex_search(text, m, std::regex(label + " ([0-9]+)")) ? std::stol(m[1]) : -1;
+// A monitor's series from run.h5 ("energy/relative_change", "devices/collisions", ...).
+std::vector<double> monitor(const fs::path& out, const std::string& series) {
+  return H5File::open_read(run_file_path(out)).read_doubles("/monitors/" + series);
+}
+
+// How often a device of the scheme acted over the run (run.h5 /monitors/devices).
+long device_count(const fs::path& out, const std::string& device) {
+  const auto per_step = monitor(out, "devices/" + device);
+  return std::lround(std::accumulate(per_step.begin(), per_step.end(), 0.0));
 }
 
 // Every snapshot must read back; returns them in output order.
@@ -250,12 +255,11 @@ TEST(SolveCommand, StillWaterOverAFlatBedStaysAtRest) {
 
 // ---- 2. a dam break moves its front ------------------------------------------------------------
 
-// The largest (E − E(0))/E(0) in percent that solve.log's last conservation line reports.
+// The largest (E − E(0))/E(0) in percent over the run's steps, as the guard checked it.
 double logged_energy_max_percent(const fs::path& out) {
-  const auto text = solve_log(out);
-  const auto at = text.rfind("(max ");
-  EXPECT_NE(at, std::string::npos) << text;
-  return at == std::string::npos ? 0.0 : std::stod(text.substr(at + 5));
+  const auto e = monitor(out, "energy/relative_change");
+  EXPECT_FALSE(e.empty());
+  return e.empty() ? 0.0 : 100 * *std::max_element(e.begin(), e.end());
 }
 
 // The collapse of the column (to 0.15 s, before the impact on the far wall): a hydrostatic
@@ -403,7 +407,7 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
   const auto steps_a = H5File::open_read(run_file_path(a)).attribute_int("/", "steps");
   ASSERT_GT(steps_a, 4);
   if (variant == RestartVariant::collisions) {
-    EXPECT_GT(logged_count(a, "pair collisions"), 10) << "the variant must exercise the collisions";
+    EXPECT_GT(device_count(a, "collisions"), 10) << "the variant must exercise the collisions";
   }
   const std::int64_t k = steps_a / 2;  // stop mid-run, off an output time
 
@@ -442,6 +446,30 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
                      "snapshot " + std::to_string(i) +
                          (i >= before_restart ? " (after the restart)" : " (before the restart)"));
   expect_same_state(read_checkpoint(checkpoint_path(a)), read_checkpoint(checkpoint_path(b)));
+  // The monitors continue across the restart as if it had not happened: every series bit for bit.
+  for (const char* series :
+       {"energy/relative_change", "energy/interior_density_drift", "energy/pressure_work",
+        "energy/shifting_work", "energy/viscous_work", "energy/collision_work",
+        "devices/collisions", "devices/wall_corrections", "devices/reorderings"}) {
+    const auto ma = monitor(a, series), mb = monitor(b, series);
+    ASSERT_EQ(ma.size(), static_cast<std::size_t>(steps_a)) << series;
+    ASSERT_EQ(mb.size(), ma.size()) << series;
+    for (std::size_t i = 0; i < ma.size(); ++i) {
+      if (!(std::isnan(ma[i]) && std::isnan(mb[i]))) {
+        ASSERT_EQ(ma[i], mb[i]) << series << " " << i;
+      }
+    }
+  }
+  // One record per process: b's first ran k steps from step 0, its restart the rest from the
+  // checkpoint's step (with a kept hierarchy an earlier one: those steps are run twice).
+  const auto processes = read_process_records(b);
+  ASSERT_EQ(processes.size(), 2u);
+  EXPECT_EQ(processes[0].start_step, 0);
+  EXPECT_EQ(processes[0].steps, k);
+  EXPECT_EQ(processes[1].start_step, stopped.step);
+  EXPECT_EQ(processes[1].steps, steps_a - stopped.step);
+  EXPECT_EQ(processes[1].threads, 1);
+  EXPECT_EQ(read_process_records(a).size(), 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(SolveCommand, Restart,
@@ -491,7 +519,7 @@ TEST(SolveCommand, ReorderingMakesTheRunIndependentOfTheOrderTheParticlesCameIn)
     ASSERT_EQ(r.status, 0) << r.output;
   }
   // The reversed fluid is put back in the first step at the latest.
-  EXPECT_GE(logged_count(b, "particle reorderings"), 1);
+  EXPECT_GE(device_count(b, "reorderings"), 1);
   const auto snaps_a = read_all_snapshots(a), snaps_b = read_all_snapshots(b),
              snaps_c = read_all_snapshots(c);
   ASSERT_EQ(snaps_a.size(), 4u);

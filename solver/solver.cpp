@@ -186,6 +186,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
         potential_energy(initial.kind, initial.volume, c.physics.rho, c.physics.g, y,
                          energy_y_ref_);
     energy_checked_ = energy_initial_ > 0 && !(c.geometry.lid && c.physics.lid_velocity != 0);
+    monitors_.set_initial_energy(energy_initial_);
     // No fluid can fall faster than from its highest point to the lowest bed; pressure-driven
     // wall jets reach 2–3 times that (dam break: 6.5 m/s against 2.4 m/s). A particle far beyond
     // is a splash the scheme invented, even while the energy sum still looks moderate.

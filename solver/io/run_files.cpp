@@ -235,6 +235,8 @@ void write_step_log(H5File& file, const StepLog& log) {
       file.write(path, m.values[k]);
       file.set_attribute(path, "unit", m.units[k]);
     }
+    for (const auto& [key, value] : m.attributes)
+      if (!m.columns.empty()) file.set_attribute("/monitors/" + m.name, key, value);
   }
 }
 
@@ -619,7 +621,7 @@ StepLog read_checkpoint_log(const fs::path& path, const std::vector<MonitorSerie
                  log.ppe_residual.size()))
     throw InputError(path.string() + ": the /log arrays have different lengths");
   for (const auto& m : layout) {
-    MonitorSeries series{m.name, m.columns, m.units, {}};
+    MonitorSeries series{m.name, m.columns, m.units, {}, m.attributes};
     for (const auto& column : m.columns) {
       const auto name = "/monitors/" + m.name + "/" + column;
       auto values = file.exists(name) ? file.read_doubles(name)

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bfsph/bottom_spline.hpp"
@@ -74,7 +75,8 @@ std::size_t clear_previous_run(const std::filesystem::path& out_dir);
 struct MonitorSeries {
   std::string name;
   std::vector<std::string> columns, units;
-  std::vector<std::vector<double>> values;  // by column
+  std::vector<std::vector<double>> values;                 // by column
+  std::vector<std::pair<std::string, double>> attributes;  // of the group (e.g. E(0) in J/m)
   std::size_t size() const { return values.empty() ? 0 : values.front().size(); }
 };
 

@@ -8,18 +8,21 @@ std::vector<MonitorSeries> StepMonitors::layout() {
        {"relative_change", "interior_density_drift", "pressure_work", "shifting_work",
         "viscous_work", "collision_work", "bed_contact_work", "wall_clamp_work"},
        {"1", "1", "J/m", "J/m", "J/m", "J/m", "J/m", "J/m"},
-       std::vector<std::vector<double>>(8)},
+       std::vector<std::vector<double>>(8),
+       {}},
       {"devices",
        {"wall_corrections", "bed_contacts", "collisions", "ppe_rows_replaced",
         "viscous_rows_limited", "reorderings"},
        {"count", "count", "count", "count", "count", "count"},
-       std::vector<std::vector<double>>(6)},
+       std::vector<std::vector<double>>(6),
+       {}},
   };
 }
 
 void StepMonitors::record(StepLog& log, double energy_change, double density_drift,
                           const MonitorTotals& totals) {
   if (log.monitors.empty()) log.monitors = layout();
+  log.monitors[0].attributes = {{"initial_energy", initial_energy_}};
   const auto& b = totals.budget;
   const auto count = [](std::size_t now, std::size_t before) {
     return static_cast<double>(now - before);

@@ -1,6 +1,7 @@
 // The monitors the time loop records at every step into run.h5 /monitors (and the checkpoint):
-//   energy     E's change since E(0) and the interior density drift, as the guards check them at
-//              the step's start, and the work of each sub-step during the step (the energy audit);
+//   energy     E's relative change since E(0) and the interior density drift, as the guards check
+//              them at the step's start (after the steps before it), and the work of each sub-step
+//              during the step (the energy audit); attribute initial_energy = E(0) [J/m];
 //   devices    how often the scheme's devices acted during the step (wall corrections, bed
 //              contacts, pair collisions, PPE rows given Morris weights, viscous rows limited,
 //              particle reorderings).
@@ -29,12 +30,17 @@ class StepMonitors {
   // The series, empty: their names, columns and units.
   static std::vector<MonitorSeries> layout();
 
+  // E(0) of the seeding [J/m], kept as the energy monitor's attribute initial_energy, so that its
+  // relative change and works convert to each other.
+  void set_initial_energy(double e0) { initial_energy_ = e0; }
+
   // Appends one row to each of log's monitors (log.monitors gets the layout if it has none).
   void record(StepLog& log, double energy_change, double density_drift,
               const MonitorTotals& totals);
 
  private:
   MonitorTotals last_;
+  double initial_energy_ = 0;
 };
 
 }  // namespace bfsph::solver

@@ -74,6 +74,11 @@ $check same "$work/ref/checkpoint.h5" "$work/run/checkpoint.h5" --ignore-attr wr
 # The per-step history too: each restart takes it from its checkpoint, so run.h5 ends with every
 # step, not only those after the last kill.
 $check same "$work/ref/run.h5" "$work/run/run.h5" --only log || fail "run.h5 /log differs"
+# The per-step monitors too (the per-process records differ by design: one run had several).
+for monitor in energy devices; do
+  $check same "$work/ref/run.h5" "$work/run/run.h5" --only "monitors/$monitor" ||
+    fail "run.h5 /monitors/$monitor differs"
+done
 $check same "$work/ref/run.h5" "$work/run/run.h5" --only bottom || fail "run.h5 /bottom differs"
 status_text=$(/usr/bin/python3 -c 'import h5py, sys; s = h5py.File(sys.argv[1])["/"].attrs["status"]
 print(s.decode() if isinstance(s, bytes) else s)' "$work/run/run.h5")

@@ -410,11 +410,6 @@ bool wait_for(const fs::path& file) {
   return true;
 }
 
-std::size_t count_of(const std::string& text, const std::string& part) {
-  std::size_t n = 0;
-  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
-}
 
 TEST(LiveFolder, ASecondSolveOrAPreprocessIsRefusedAndTouchesNothing) {
   // A second solver on a folder being solved removed the live run's temporaries (the first run
@@ -450,8 +445,9 @@ TEST(LiveFolder, ASecondSolveOrAPreprocessIsRefusedAndTouchesNothing) {
   expect_one_line_naming(again, {holder});
   EXPECT_TRUE(fs::exists(bait));
   EXPECT_EQ(testing::read_file_bytes(out / "case.h5"), case_bytes);
-  // Only the first run ever started in the folder.
-  EXPECT_EQ(count_of(testing::read_file_bytes(out / "solve.log"), "start at t = "), 1u);
+  // Only the first run ever started in the folder: run.h5 (written at its start) has no record
+  // of a process that has finished, and none of a second.
+  EXPECT_TRUE(read_process_records(out).empty());
 
   // SIGKILL leaves no lock behind: the kernel releases it with the process.
   ASSERT_EQ(::kill(first, SIGKILL), 0);

@@ -72,10 +72,13 @@ class RunCasesTest(unittest.TestCase):
         self.assertEqual(half.returncode, 0, half.stderr)
         again = self.run_cases("0.02", "still_water_bump")
         self.assertEqual(again.returncode, 0, again.stderr)
-        with open(os.path.join(out, "solve.log")) as f:
-            log = f.read()
-        self.assertIn("restart at t = ", log)
-        self.assertIn("completed at t = 0.02", log)
+        run = self.run_h5(out)
+        self.assertEqual(run["status"], "completed")
+        self.assertAlmostEqual(run["end_time"], 0.02)
+        # The first process's 3 steps, then a restart (from the checkpoint's step: with a kept
+        # multigrid hierarchy an earlier one).
+        self.assertEqual(run["steps"][0], 3)
+        self.assertEqual(len(run["steps"]), 2)
 
     def test_a_killed_run_continues_from_its_checkpoint(self):
         out = os.path.join(self.dir, "runs", "still_water_bump-0.02-t0.5")
@@ -100,13 +103,15 @@ class RunCasesTest(unittest.TestCase):
         # Killed before it finished, with a checkpoint: what the rest of the test needs.
         self.assertEqual(solve.returncode, -9, "the solve ended before it could be killed")
         self.assertTrue(os.path.exists(checkpoint))
+        started = self.run_h5(out)["started"]
         again = self.run_cases("0.5", "still_water_bump")
         self.assertEqual(again.returncode, 0, again.stderr)
-        with open(os.path.join(out, "solve.log")) as f:
-            log = f.read()
-        self.assertIn("restart at t = ", log)
-        self.assertEqual(log.count("Z start at t = "), 1, log)  # not solved afresh
-        self.assertIn("completed at t = 0.5", log)
+        run = self.run_h5(out)
+        self.assertEqual(run["status"], "completed")
+        self.assertAlmostEqual(run["end_time"], 0.5)
+        # Not solved afresh (that writes run.h5 anew); the killed process left no record.
+        self.assertEqual(run["started"], started)
+        self.assertEqual(len(run["start_step"]), 1)
 
     def test_override_and_a_case_without_a_list(self):
         r = self.run_cases("0.01", "still_water_bump")
@@ -186,11 +191,10 @@ class RunCasesTest(unittest.TestCase):
         self.assertEqual(batch.returncode, 130, err)
         self.assertIn("run_cases: stopping", err)
         for d in started:
-            with open(os.path.join(runs, d, "solve.log")) as f:
-                log = f.read()
-            if "completed at" in log:
+            status = self.run_h5(os.path.join(runs, d))["status"]
+            if status == "completed":
                 continue  # it finished before the signal (a fast machine)
-            self.assertIn("interrupted at t = ", log)
+            self.assertEqual(status, "interrupted")
             self.assertTrue(os.path.isfile(os.path.join(runs, d, "checkpoint.h5")), d)
         self.assertFalse(os.path.exists(os.path.join(runs, "dam_break_flat-0.0146-t0.3")),
                          "a run started after the signal")
@@ -201,6 +205,18 @@ class RunCasesTest(unittest.TestCase):
         r = self.run_cases("0.001", "dam_break_flat")
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("geometries/dam_break_flat/validation.runs:5: expected DX TEND TAG", r.stderr)
+
+    @staticmethod
+    def run_h5(out):
+        """run.h5's status and end time, and its processes' start steps."""
+        import h5py
+        with h5py.File(os.path.join(out, "run.h5"), "r") as f:
+            a = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+            g = f["monitors/processes"] if "monitors/processes" in f else {}
+            starts = list(g["start_step"][()]) if g else []
+            steps = list(g["steps"][()]) if g else []
+        return {"status": a.get("status"), "end_time": a.get("end_time"),
+                "started": a.get("started"), "start_step": starts, "steps": steps}
 
     def run_case(self, tag, *sets):
         env = dict(os.environ, OMP_NUM_THREADS="1")

@@ -669,23 +669,23 @@ TEST(SolveCommand, EnergyBudgetAccountsForTheEnergyChange) {
   const auto out = rigged_case(
       dir, {"particles.dx=0.0073", "time.end=0.15", "time.output_interval=0.05"}, [](CaseData&) {});
   ASSERT_EQ(solve(out).status, 0);
-  std::ifstream log(out / "solve.log");
-  std::string line, last;
-  while (std::getline(log, line))
-    if (line.find("energy budget of this run") != std::string::npos) last = line;
-  ASSERT_FALSE(last.empty());
-  const auto number_after = [&](const std::string& key) {
-    const auto at = last.find(key);
-    EXPECT_NE(at, std::string::npos) << key << " in " << last;
-    return at == std::string::npos ? 0.0 : std::stod(last.substr(at + key.size()));
-  };
-  const double gain = number_after("energy ") / 100, e0 = number_after("E(0) = ");
-  const double total = number_after("pressure ") + number_after("shifting ") +
-                       number_after("viscosity and friction ") + number_after("bed contact ") +
-                       number_after("collision ") + number_after("wall clamp ");
+  // run.h5 /monitors/energy: the relative change before each step, and each step's work by
+  // sub-step. E after the first n steps is the sum of their n rows of work.
+  const auto e = monitor(out, "energy/relative_change");
+  ASSERT_GT(e.size(), 10u);
+  const double e0 =
+      H5File::open_read(run_file_path(out)).attribute_double("/monitors/energy", "initial_energy");
+  double total = 0;
+  for (const char* work : {"pressure_work", "shifting_work", "viscous_work", "bed_contact_work",
+                           "collision_work", "wall_clamp_work"}) {
+    const auto w = monitor(out, std::string("energy/") + work);
+    ASSERT_EQ(w.size(), e.size()) << work;
+    total += std::accumulate(w.begin(), w.end() - 1, 0.0);
+  }
+  const double gain = e.back();
   EXPECT_GT(e0, 60.0);
-  EXPECT_GT(std::abs(gain * e0), 0.1) << last;  // the collapse does change E
-  EXPECT_NEAR(total, gain * e0, 0.05 * std::abs(gain * e0) + 0.01) << last;
+  EXPECT_GT(std::abs(gain * e0), 0.1);  // the collapse does change E
+  EXPECT_NEAR(total, gain * e0, 0.05 * std::abs(gain * e0) + 0.01);
 }
 
 TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {

@@ -181,12 +181,14 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     std::vector<double> y(n);
     for (std::size_t i = 0; i < n; ++i)
       y[i] = initial.zeta[i] + case_data_.bottom.value(initial.xi[i]);
-    energy_initial_ =
+    const double e0 =
         kinetic_energy(initial.kind, initial.volume, c.physics.rho, initial.u, initial.v) +
         potential_energy(initial.kind, initial.volume, c.physics.rho, c.physics.g, y,
                          energy_y_ref_);
-    energy_checked_ = energy_initial_ > 0 && !(c.geometry.lid && c.physics.lid_velocity != 0);
-    monitors_.set_initial_energy(energy_initial_);
+    // A moving lid does work on the fluid: its energy is not conserved.
+    const bool energy_checked = e0 > 0 && !(c.geometry.lid && c.physics.lid_velocity != 0);
+    conservation_ = ConservationMonitor(c.guard, e0, energy_checked);
+    monitors_.set_initial_energy(e0);
     // No fluid can fall faster than from its highest point to the lowest bed; pressure-driven
     // wall jets reach 2–3 times that (dam break: 6.5 m/s against 2.4 m/s). A particle far beyond
     // is a splash the scheme invented, even while the energy sum still looks moderate.
@@ -194,7 +196,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     for (std::size_t i = 0; i < n; ++i)
       if (initial.kind[i] == 0) top = std::max(top, y[i]);
     const double fall = std::sqrt(std::max(0.0, 2 * c.physics.g * (top - energy_y_ref_)));
-    if (energy_checked_ && fall > 0) speed_limit_ = c.guard.speed_factor * fall;
+    if (energy_checked && fall > 0) speed_limit_ = c.guard.speed_factor * fall;
   }
 }
 
@@ -291,8 +293,10 @@ void Solver::step() {
   choose_next_time_step(dt);
   check_for_blow_up(dt);
   step_log_.add(state_.step, state_.time, dt, last_ppe_.iterations, last_ppe_.residual);
-  energy_budget_.add(step_budget_);
-  monitors_.record(step_log_, energy_checked_ ? energy_gain_ : std::nan(""), density_drift_,
+  conservation_.add_step_work(step_budget_);
+  monitors_.record(step_log_,
+                   conservation_.energy_checked() ? conservation_.energy_change() : std::nan(""),
+                   conservation_.density_drift(),
                    {step_budget_, wall_corrections_, bed_contacts_, collisions_, ppe_rows_replaced_,
                     viscous_rows_limited_, reorderings_});
   timers_.end_step();
@@ -382,45 +386,21 @@ void Solver::detect_surface() {
 void Solver::check_conservation() {
   auto t = timers_.scope("operators");
   const auto& pa = state_.particles;
-  const auto& g = config_.guard;
   // Every sub-step's budget term is measured from here on (kinetic_change).
   kinetic_ = kinetic_energy(pa.kind, volume_, constants_.rho, pa.u, pa.v);
   step_budget_ = {};
-  if (energy_checked_) {
-    const double e = kinetic_ + potential_energy(pa.kind, volume_, constants_.rho, constants_.g,
-                                                 bed_.y, energy_y_ref_);
-    energy_gain_ = (e - energy_initial_) / energy_initial_;
-    energy_gain_max_ = std::max(energy_gain_max_, energy_gain_);
-  }
-  density_drift_ =
-      mean_interior_density_error(neighbours_, pa.kind, state_.free_surface, density_, c0_);
-  const auto percent = [](double f) {
-    std::ostringstream os;
-    os << std::showpos << std::setprecision(3) << 100 * f << " %";
-    return os.str();
-  };
-  const auto warn = [&](bool& warned, const std::string& what) {
-    warned = true;
+  const double energy = conservation_.energy_checked()
+                            ? kinetic_ + potential_energy(pa.kind, volume_, constants_.rho,
+                                                          constants_.g, bed_.y, energy_y_ref_)
+                            : 0.0;
+  const auto verdict = conservation_.check(
+      energy,
+      mean_interior_density_error(neighbours_, pa.kind, state_.free_surface, density_, c0_));
+  for (const auto& what : verdict.warnings) {
     log_.line("warning: " + what);
     std::cerr << "bfsph-solve: warning at t = " << state_.time << " s: " << what << "\n";
-  };
-  if (!energy_warned_ && energy_checked_ && energy_gain_ > g.energy_warning)
-    warn(energy_warned_, "kinetic + potential energy is " + percent(energy_gain_) +
-                             " above its initial value (guard.energy_warning); " +
-                             energy_budget_.describe() + " since this run started");
-  if (!density_warned_ && std::abs(density_drift_) > g.density_warning)
-    warn(density_warned_, "the interior fluid density has drifted by " + percent(density_drift_) +
-                              " (guard.density_warning)");
-  if (energy_checked_ && energy_gain_ > g.energy_gain)
-    fail("energy rose " + percent(energy_gain_) +
-             " above its initial value, beyond guard.energy_gain = " + percent(g.energy_gain) +
-             ": the scheme is adding energy (" + energy_budget_.describe() +
-             " since this run started)",
-         -1, "conservation limit");
-  if (std::isfinite(density_drift_) && std::abs(density_drift_) > g.density_drift)
-    fail("the interior fluid density drifted by " + percent(density_drift_) +
-             ", beyond guard.density_drift = " + percent(g.density_drift),
-         -1, "conservation limit");
+  }
+  if (!verdict.failure.empty()) fail(verdict.failure, -1, "conservation limit");
 }
 
 double Solver::kinetic_change(std::span<const double> u, std::span<const double> v) {
@@ -428,18 +408,6 @@ double Solver::kinetic_change(std::span<const double> u, std::span<const double>
   const double change = k - kinetic_;
   kinetic_ = k;
   return change;
-}
-
-std::string Solver::conservation_line() const {
-  std::ostringstream os;
-  os << std::showpos << std::setprecision(3);
-  if (energy_checked_)
-    os << "energy " << 100 * energy_gain_ << " % of E(0) (max " << 100 * energy_gain_max_
-       << " % in this run, E(0) = " << std::noshowpos << std::setprecision(6) << energy_initial_
-       << std::showpos << std::setprecision(3) << " J/m), ";
-  os << "interior density drift " << 100 * density_drift_
-     << " %; energy budget of this run: " << energy_budget_.describe();
-  return os.str();
 }
 
 void Solver::set_wall_velocities() {
@@ -658,7 +626,7 @@ void Solver::write_snapshot_if_due() {
   auto t = timers_.scope("output");
   write_snapshot(options_.out_dir, state_, case_data_.bottom);
   if (state_.step > 0)
-    log_.line("t = " + std::to_string(state_.time) + " s: " + conservation_line());
+    log_.line("t = " + std::to_string(state_.time) + " s: " + conservation_.line());
   ++state_.output_index;
   state_.next_output_time = next_output_after(state_.time, config_.time);
 }
@@ -726,10 +694,10 @@ void Solver::finish(const std::string& status) {
             static_cast<double>(std::max<std::size_t>(1, state_.particles.size()))
      << " B per particle)";
   log_.line(os.str());
-  log_.line(conservation_line());
+  log_.line(conservation_.line());
   if (!options_.quiet) {
     std::cerr << "bfsph-solve: " << os.str() << "\n"
-              << "bfsph-solve: " << conservation_line() << "\n";
+              << "bfsph-solve: " << conservation_.line() << "\n";
     timers_.report(std::cerr);
   }
 }

@@ -12,6 +12,7 @@
 #include "io/progress.hpp"
 #include "io/run_files.hpp"
 #include "io/solve_log.hpp"
+#include "monitors/conservation_monitor.hpp"
 #include "monitors/step_monitors.hpp"
 #include "operators/morris_laplacian.hpp"
 #include "operators/neighbour_list.hpp"
@@ -107,20 +108,16 @@ class Solver {
   std::vector<double> reference_density_;
   double bed_roughness_ = 0;
 
-  // Conservation (guard.*): E(0) of the seeding, its reference height, and this run's record.
-  double energy_initial_ = 0, energy_y_ref_ = 0;
-  bool energy_checked_ = true;  // false with a moving lid (it does work) or E(0) = 0
-  double speed_limit_ = 0;      // guard.speed_factor × free-fall speed; 0 = not checked
-  double energy_gain_ = 0, energy_gain_max_ = 0, density_drift_ = 0;
-  bool energy_warned_ = false, density_warned_ = false;
-  EnergyBudget energy_budget_;  // this process's, the sum of the steps'
-  EnergyBudget step_budget_;    // this step's work by sub-step (the energy monitor's row)
+  // Conservation (guard.*): the potential energy's reference height, and the check itself.
+  double energy_y_ref_ = 0;
+  double speed_limit_ = 0;  // guard.speed_factor × free-fall speed; 0 = not checked
+  ConservationMonitor conservation_{GuardConfig{}, 0, false};
+  EnergyBudget step_budget_;  // this step's work by sub-step (the energy monitor's row)
   // The fluid's kinetic energy as the last sub-step left it (set at the start of each step, in
   // check_conservation); kinetic_change measures (u, v) against it and moves it on, so each
   // velocity field is summed once per step.
   double kinetic_ = 0;
   double kinetic_change(std::span<const double> u, std::span<const double> v);
-  std::string conservation_line() const;
 
   // Work arrays, sized once.
   std::vector<std::uint8_t> wet_rows_left_, wet_rows_right_;

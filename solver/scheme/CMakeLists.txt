@@ -21,6 +21,7 @@ add_library(bfsph_solver STATIC
   blow_up_guard.cpp
   mechanical_energy.cpp
   ../monitors/step_monitors.cpp
+  ../monitors/conservation_monitor.cpp
   ../solver.cpp)
 target_include_directories(bfsph_solver PUBLIC ${PROJECT_SOURCE_DIR}/solver)
 target_include_directories(bfsph_solver SYSTEM PUBLIC ${UMFPACK_INCLUDE_DIR})

@@ -1,4 +1,5 @@
-# Code shared by all three stages: case configuration, particle arrays, HDF5 files, the bed spline.
+# Code shared by all three stages: case configuration, particle arrays, HDF5 files, the bed spline,
+# and the run folder's format (run.h5 with its monitors, snapshots, checkpoint: readers and writers).
 add_library(bfsph_common STATIC
   src/case_config.cpp
   src/bottom_spline.cpp
@@ -6,7 +7,9 @@ add_library(bfsph_common STATIC
   src/atomic_file.cpp
   src/folder_lock.cpp
   src/case_file.cpp
-  src/particles_h5.cpp)
+  src/particles_h5.cpp
+  src/run_folder.cpp
+  src/timestamp.cpp)
 target_include_directories(bfsph_common PUBLIC include ${TOML11_INCLUDE_DIR})
 target_include_directories(bfsph_common SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(bfsph_common PUBLIC ${HDF5_C_LIBRARIES} Eigen3::Eigen)

@@ -11,7 +11,7 @@ add_library(bfsph_postprocess STATIC
   cavity.cpp
   postprocess.cpp)
 target_include_directories(bfsph_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bfsph_postprocess PUBLIC bfsph_common bfsph_vtk bfsph_solver_io
+target_link_libraries(bfsph_postprocess PUBLIC bfsph_common bfsph_vtk bfsph_operators
   ${VTK_LIBRARIES})
 target_link_libraries(bfsph_postprocess PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(bfsph_postprocess PRIVATE ${BFSPH_WARNINGS})

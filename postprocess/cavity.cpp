@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Shepard-normalised kernel sum of u or v at (x, y); NaN where no particle is within the support.
-double shepard(const solver::Snapshot& s, const std::vector<double>& volume,
+double shepard(const Snapshot& s, const std::vector<double>& volume,
                const operators::Kernel& kernel, double x, double y, bool want_u) {
   double num = 0, den = 0;
   const double reach = kernel.support_radius();
@@ -50,7 +50,7 @@ std::optional<double> rmse(const CavityTable& t, const std::function<double(doub
 
 }  // namespace
 
-double kinetic_energy(const solver::Snapshot& s, const std::vector<double>& volume) {
+double kinetic_energy(const Snapshot& s, const std::vector<double>& volume) {
   double e = 0;
   for (std::size_t j = 0; j < s.size(); ++j)
     e += 0.5 * volume[j] * (s.u[j] * s.u[j] + s.v[j] * s.v[j]);
@@ -58,7 +58,7 @@ double kinetic_energy(const solver::Snapshot& s, const std::vector<double>& volu
 }
 
 CavityResult analyse_cavity(const CaseConfig& config, const CaseData& case_data,
-                            const solver::Snapshot& last, const std::vector<double>& volume,
+                            const Snapshot& last, const std::vector<double>& volume,
                             const std::vector<double>& times, const std::vector<double>& energy) {
   CavityResult r;
   const double x0 = config.geometry.x_min, L = config.geometry.x_max - config.geometry.x_min;

@@ -13,7 +13,7 @@
 
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "reference_data.hpp"
 
 namespace bfsph::post {
@@ -38,12 +38,12 @@ struct CavityResult {
 // Everything from the last snapshot; `kinetic_energy` is per snapshot at `times`. The references
 // are the [[reference]] entries with quantity cavity_u / cavity_v (a missing column: no score).
 CavityResult analyse_cavity(const CaseConfig& config, const CaseData& case_data,
-                            const solver::Snapshot& last, const std::vector<double>& volume,
+                            const Snapshot& last, const std::vector<double>& volume,
                             const std::vector<double>& times,
                             const std::vector<double>& kinetic_energy);
 
 // Σ_j V_j (u_j² + v_j²)/2 over the snapshot's particles.
-double kinetic_energy(const solver::Snapshot& s, const std::vector<double>& volume);
+double kinetic_energy(const Snapshot& s, const std::vector<double>& volume);
 
 // OUT/cavity_energy.csv: t_s, kinetic energy per unit density and depth [m^4/s^2].
 void write_cavity_energy_csv(const std::filesystem::path& file, const std::vector<double>& times,

@@ -144,7 +144,7 @@ void plot_front(const fs::path& dir, const Series& simulated,
               measured, "T Z");
 }
 
-void plot_particles(const fs::path& dir, const std::string& name, const solver::Snapshot& s,
+void plot_particles(const fs::path& dir, const std::string& name, const Snapshot& s,
                     std::span<const double> bed_x, std::span<const double> bed_h) {
   std::ostringstream bed;
   bed.precision(9);

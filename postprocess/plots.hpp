@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "reference_data.hpp"
 
 namespace bfsph::post {
@@ -41,7 +41,7 @@ void plot_front(const std::filesystem::path& dir, const Series& simulated,
 // Particles coloured by pressure, physical plane (with the bed line) and computational plane side
 // by side.  NAME = `name`; the bed line goes to bed.dat (shared by these plots).
 void plot_particles(const std::filesystem::path& dir, const std::string& name,
-                    const solver::Snapshot& snapshot, std::span<const double> bed_x,
+                    const Snapshot& snapshot, std::span<const double> bed_x,
                     std::span<const double> bed_h);
 
 // The water depth over x and t (surface.csv's depth as a map: x across, t up), so that a bore, its

@@ -13,10 +13,10 @@
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
+#include "bfsph/run_folder.hpp"
 #include "cavity.hpp"
 #include "density_check.hpp"
 #include "gauges.hpp"
-#include "io/run_files.hpp"
 #include "plots.hpp"
 #include "probes.hpp"
 #include "reference_data.hpp"
@@ -112,7 +112,7 @@ Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
       in.front_refs.push_back({r.label, r.file.string(), read_reference_csv(r.file, "T", "Z")});
     }
   }
-  in.snapshots = solver::list_snapshots(out);
+  in.snapshots = list_snapshots(out);
   // Every file is written atomically, so a damaged one is not a run in progress but a fault:
   // named here, before any output is written. Opening checks the header and the file's length
   // (HDF5 refuses a file shorter than its superblock says); the data are read later.
@@ -120,20 +120,18 @@ Inputs load_inputs(const fs::path& out, std::ostream& warnings) {
   // of this one preprocessed again with another dx or g) would be read as this case's.
   const auto identity = run_identity(in.case_data);
   for (const auto& path : in.snapshots)
-    solver::require_same_run(
-        path, solver::read_run_identity(path, solver::snapshot_format, solver::snapshot_version),
-        case_path, identity);
+    require_same_run(path, read_run_identity(path, snapshot_format, snapshot_version), case_path,
+                     identity);
   // bfsph-solve writes run.h5 before its first snapshot, so a folder without it was never solved:
   // its "results" were a table of NaN and plots of nothing, with exit status 0.
-  if (!fs::exists(solver::run_file_path(out)))
+  if (!fs::exists(run_file_path(out)))
     throw InputError(out.string() + ": not solved yet (no run.h5); run bfsph-solve " +
                      out.string() + " first");
-  solver::require_same_run(solver::run_file_path(out), solver::check_run_file(out), case_path,
-                           identity);
+  require_same_run(run_file_path(out), check_run_file(out), case_path, identity);
   return in;
 }
 
-std::vector<double> volumes(const Inputs& in, const solver::Snapshot& s) {
+std::vector<double> volumes(const Inputs& in, const Snapshot& s) {
   const double dx = in.case_data.dx;
   std::vector<double> v(s.size(), dx * dx);
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -142,7 +140,7 @@ std::vector<double> volumes(const Inputs& in, const solver::Snapshot& s) {
   return v;
 }
 
-double density_error(const Inputs& in, const solver::Snapshot& s) {
+double density_error(const Inputs& in, const Snapshot& s) {
   const auto v = volumes(in, s);
   return mean_density_error(
       {s.xi, s.zeta, v}, s.free_surface, {in.fixed_xi, in.fixed_zeta, in.fixed_volume},
@@ -157,7 +155,7 @@ History process_snapshots(const Inputs& in, const fs::path& out) {
   fs::create_directories(out / "vtk");
   for (std::size_t k = 0; k < in.snapshots.size(); ++k) {
     const auto& path = in.snapshots[k];
-    const auto s = solver::read_snapshot(path);
+    const auto s = read_snapshot(path);
     const auto volume = volumes(in, s);
     const auto vtu = vtu_path_for(out, path);
     if (is_up_to_date(vtu, path)) {
@@ -364,7 +362,7 @@ bool make_plots(const Options& options, const Inputs& in, const History& h, cons
     picks = plot_snapshots(h.times, {}, warnings);
   }
   for (const auto k : picks) {
-    const auto s = solver::read_snapshot(in.snapshots[k]);
+    const auto s = read_snapshot(in.snapshots[k]);
     const auto name = vtu_path_for(options.out, in.snapshots[k]).stem().string();
     attempt([&] { plot_particles(dir, name, s, samples.x, samples.h); });
   }
@@ -392,7 +390,7 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
       log << "  removed " << left << " temporary file(s) left by a stage killed while writing\n";
   }
   if (in.snapshots.empty())
-    warnings << "warning: " << solver::snapshot_dir(out).string() << ": no snapshots yet\n";
+    warnings << "warning: " << snapshot_dir(out).string() << ": no snapshots yet\n";
 
   // 1. ParaView files and the per-snapshot measurements, in one pass over the snapshots.
   const auto h = process_snapshots(in, out);
@@ -458,7 +456,7 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
   // 3b. A closed domain: the cavity's centreline scores (Ghia et al. 1982) from the last snapshot.
   std::optional<CavityResult> cavity;
   if (in.config.geometry.lid && !in.snapshots.empty()) {
-    const auto last = solver::read_snapshot(in.snapshots.back());
+    const auto last = read_snapshot(in.snapshots.back());
     cavity =
         analyse_cavity(in.config, in.case_data, last, volumes(in, last), h.times, h.kinetic_energy);
     write_cavity_energy_csv(out / "cavity_energy.csv", h.times, h.kinetic_energy);
@@ -472,7 +470,7 @@ void run(const Options& options, std::ostream& log, std::ostream& warnings) {
 
   // 4. Summary.
   summary.case_name = in.config.info.name;
-  summary.run = read_run_info(solver::run_file_path(out));
+  summary.run = read_run_info(run_file_path(out));
   summary.snapshots = h.times.size();
   summary.first_time = h.times.empty() ? 0 : h.times.front();
   summary.last_time = h.times.empty() ? 0 : h.times.back();

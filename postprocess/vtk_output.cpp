@@ -33,8 +33,7 @@ bool is_up_to_date(const fs::path& target, const fs::path& source) {
   return !ec && t >= s;
 }
 
-void write_snapshot_vtu(const fs::path& vtu, const solver::Snapshot& s,
-                        std::span<const double> volume) {
+void write_snapshot_vtu(const fs::path& vtu, const Snapshot& s, std::span<const double> volume) {
   const std::vector<std::int32_t> kind(s.size(), 0);
   VtkParticleFields fields{s.x, s.y, s.xi, s.zeta, s.u, s.v, s.p, kind, s.free_surface, s.id};
   fields.volume = volume;

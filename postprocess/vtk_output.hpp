@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 
 namespace bfsph::post {
 
@@ -22,7 +22,7 @@ bool is_up_to_date(const std::filesystem::path& target, const std::filesystem::p
 
 // Point arrays velocity, pressure, kind (0: all fluid), free_surface, xi, zeta, id and, when
 // `volume` is not empty (indexed like the snapshot), volume.
-void write_snapshot_vtu(const std::filesystem::path& vtu, const solver::Snapshot& snapshot,
+void write_snapshot_vtu(const std::filesystem::path& vtu, const Snapshot& snapshot,
                         std::span<const double> volume);
 
 // The bed y = h(x) as a polyline through the dense samples of case.h5 /bottom.

@@ -13,8 +13,8 @@
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/folder_lock.hpp"
+#include "bfsph/run_folder.hpp"
 #include "bfsph/version.hpp"
-#include "io/run_files.hpp"
 #include "io/signals.hpp"
 #include "solver.hpp"
 
@@ -106,13 +106,13 @@ int main(int argc, char** argv) {
     // Before anything in OUT is read or written: a second solver would remove the first one's
     // temporaries and interleave its outputs with them.
     const auto lock = bfsph::FolderLock::acquire(options.out_dir, "solved");
-    bfsph::solver::require_snapshot_folder(options.out_dir);
+    bfsph::require_snapshot_folder(options.out_dir);
     auto data = bfsph::read_case_file(options.out_dir / "case.h5");
     if (options.restart) {
       // Checked before anything is written (solve.log included): a checkpoint or run.h5 of
       // another case (case.h5 preprocessed again with another g, rho, dx...) would continue
       // under the new physics. Only [time] may change between the parts of a run.
-      namespace io = bfsph::solver;
+      namespace io = bfsph;
       const auto identity = bfsph::run_identity(data);
       const auto case_file = options.out_dir / "case.h5";
       const auto checkpoint = io::checkpoint_path(options.out_dir);

@@ -8,9 +8,10 @@
 
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
+#include "bfsph/run_folder.hpp"
+#include "bfsph/solver_state.hpp"
 #include "io/phase_timers.hpp"
 #include "io/progress.hpp"
-#include "io/run_files.hpp"
 #include "io/solve_log.hpp"
 #include "monitors/conservation_monitor.hpp"
 #include "monitors/step_monitors.hpp"
@@ -26,7 +27,6 @@
 #include "scheme/scheme_context.hpp"
 #include "scheme/solve_ppe.hpp"
 #include "scheme/wall_boundary.hpp"
-#include "solver_state.hpp"
 
 namespace bfsph::solver {
 

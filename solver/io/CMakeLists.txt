@@ -1,12 +1,10 @@
-# The solver's output and restart layer: run.h5, snapshots, checkpoint, solve.log, progress line,
-# phase timers and the stop-signal flag.
+# The solver's own output layer: solve.log, the progress line, phase timers, peak memory and the
+# stop-signal flag (the run folder's files are bfsph_common's, bfsph/run_folder.hpp).
 add_library(bfsph_solver_io STATIC
-  run_files.cpp
   progress.cpp
   phase_timers.cpp
   signals.cpp
   solve_log.cpp
-  timestamp.cpp
   peak_memory.cpp
 )
 target_include_directories(bfsph_solver_io PUBLIC ${PROJECT_SOURCE_DIR}/solver)

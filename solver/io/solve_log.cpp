@@ -1,7 +1,7 @@
 #include "io/solve_log.hpp"
 
 #include "bfsph/error.hpp"
-#include "io/timestamp.hpp"
+#include "bfsph/timestamp.hpp"
 
 namespace bfsph::solver {
 

@@ -13,7 +13,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "scheme/mechanical_energy.hpp"
 
 namespace bfsph::solver {

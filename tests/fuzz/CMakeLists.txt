@@ -51,7 +51,7 @@ add_executable(fuzz_h5_readers fuzz_h5_readers.cpp ${version_source}
   ${root}/common/src/case_config.cpp ${root}/common/src/bottom_spline.cpp
   ${root}/common/src/h5_file.cpp ${root}/common/src/atomic_file.cpp
   ${root}/common/src/case_file.cpp ${root}/common/src/particles_h5.cpp
-  ${root}/solver/io/run_files.cpp ${root}/solver/io/timestamp.cpp)
+  ${root}/common/src/run_folder.cpp ${root}/common/src/timestamp.cpp)
 target_include_directories(fuzz_h5_readers PRIVATE ${root}/common/include ${root}/solver
   ${TOML11_INCLUDE_DIR})
 target_include_directories(fuzz_h5_readers SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

@@ -29,7 +29,7 @@
 #include "bfsph/case_config.hpp"
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -241,7 +241,6 @@ void edit(hid_t file, const Object& target, Bytes& in) {
 
 void read_with_bfsph(int which, const fs::path& path) {
   using namespace bfsph;
-  using namespace bfsph::solver;
   switch (which) {
     case 0: {
       const auto data = read_case_file(path);

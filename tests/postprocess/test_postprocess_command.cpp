@@ -18,7 +18,7 @@
 #include <sstream>
 
 #include "bfsph/case_file.hpp"
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 
@@ -62,12 +62,12 @@ CommandResult make_run(const testing::TempDir& dir, const fs::path& out, bool so
 }
 
 void check_vtk(const fs::path& out) {
-  const auto snapshots = solver::list_snapshots(out);
+  const auto snapshots = list_snapshots(out);
   ASSERT_EQ(snapshots.size(), 3u);
   const auto bed = read_case_file(out / "case.h5").bottom;
   const auto pvd = testing::read_file_bytes(out / "particles.pvd");
   for (const auto& snap : snapshots) {
-    const auto s = solver::read_snapshot(snap);
+    const auto s = read_snapshot(snap);
     const auto number = snap.stem().string().substr(5);
     const auto vtu = out / "vtk" / ("particles_" + number + ".vtu");
     ASSERT_TRUE(fs::exists(vtu)) << vtu;
@@ -136,7 +136,7 @@ void check_gauges(const fs::path& out) {
         }
       }
   }
-  EXPECT_EQ(rows, solver::list_snapshots(out).size());
+  EXPECT_EQ(rows, list_snapshots(out).size());
 }
 
 // surface.csv: every snapshot's profile at the stations x_min + k dx, one block per time; over
@@ -160,7 +160,7 @@ void check_surface(const fs::path& out) {
       EXPECT_NEAR(surface, level, 1e-3) << line;
     }
   }
-  EXPECT_EQ(blocks, solver::list_snapshots(out).size());
+  EXPECT_EQ(blocks, list_snapshots(out).size());
   EXPECT_EQ(rows, blocks * 99);  // 2 m at dx = 0.02: 100 columns, 99 stations between them
 }
 
@@ -344,7 +344,7 @@ TEST(PostprocessCommand, AProbeAddedToAFinishedRunIsFilledWithoutASolve) {
   testing::TempDir dir;
   const auto out = dir.path() / "run";
   ASSERT_EQ(make_run(dir, out, true).status, 0);
-  const auto snapshots = testing::read_file_bytes(solver::snapshot_path(out, 2));
+  const auto snapshots = testing::read_file_bytes(snapshot_path(out, 2));
   const auto case_file =
       dir.write("case.toml", case_text() +
                                  "[[probe]]\nname = \"P_mid\"\nx = 0.5\ny = 0.15\n"
@@ -355,7 +355,7 @@ TEST(PostprocessCommand, AProbeAddedToAFinishedRunIsFilledWithoutASolve) {
   EXPECT_NE(pre.output.find("kept the results of the run"), std::string::npos) << pre.output;
   const auto post = run(std::string(BFSPH_POSTPROCESS) + " " + quoted(out) + " --no-plots");
   ASSERT_EQ(post.status, 0) << post.output;
-  EXPECT_EQ(testing::read_file_bytes(solver::snapshot_path(out, 2)), snapshots);
+  EXPECT_EQ(testing::read_file_bytes(snapshot_path(out, 2)), snapshots);
   std::ifstream csv(out / "probes.csv");
   std::string line;
   std::getline(csv, line);

@@ -25,7 +25,7 @@
 #include "bfsph/case_file.hpp"
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 
@@ -409,7 +409,6 @@ bool wait_for(const fs::path& file) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
   return true;
 }
-
 
 TEST(LiveFolder, ASecondSolveOrAPreprocessIsRefusedAndTouchesNothing) {
   // A second solver on a folder being solved removed the live run's temporaries (the first run

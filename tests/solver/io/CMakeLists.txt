@@ -1,6 +1,5 @@
-# Tests of the solver's output and restart layer (solver/io).
+# Tests of the solver's own output layer (solver/io).
 bfsph_add_test(test_solver_io
-  test_run_files.cpp
   test_progress.cpp
   test_phase_timers.cpp
   test_signals.cpp

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "temp_dir.hpp"
 
 namespace bfsph::solver {

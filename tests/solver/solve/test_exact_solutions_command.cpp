@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 

@@ -24,8 +24,8 @@
 
 #include "bfsph/case_file.hpp"
 #include "bfsph/h5_file.hpp"
+#include "bfsph/run_folder.hpp"
 #include "io/phase_timers.hpp"
-#include "io/run_files.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "bfsph/particles.hpp"
 
-namespace bfsph::solver {
+namespace bfsph {
 
 struct SolverState {
   // All particles: fluid (kind 0) move; wall (1) and dummy (2) are fixed in (xi, zeta) but carry
@@ -29,4 +29,4 @@ struct SolverState {
   std::string run_identity;
 };
 
-}  // namespace bfsph::solver
+}  // namespace bfsph

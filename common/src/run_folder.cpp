@@ -1,4 +1,4 @@
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 
 #include <unistd.h>
 
@@ -15,10 +15,10 @@
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
 #include "bfsph/particles_h5.hpp"
+#include "bfsph/timestamp.hpp"
 #include "bfsph/version.hpp"
-#include "io/timestamp.hpp"
 
-namespace bfsph::solver {
+namespace bfsph {
 
 namespace fs = std::filesystem;
 
@@ -636,4 +636,4 @@ StepLog read_checkpoint_log(const fs::path& path, const std::vector<MonitorSerie
   return log;
 }
 
-}  // namespace bfsph::solver
+}  // namespace bfsph

@@ -1,8 +1,8 @@
-#include "io/timestamp.hpp"
+#include "bfsph/timestamp.hpp"
 
 #include <ctime>
 
-namespace bfsph::solver {
+namespace bfsph {
 
 std::string utc_timestamp() {
   const std::time_t now = std::time(nullptr);
@@ -13,4 +13,4 @@ std::string utc_timestamp() {
   return std::string(text, n);
 }
 
-}  // namespace bfsph::solver
+}  // namespace bfsph

@@ -1,5 +1,6 @@
-// The solver's result files (layout in DESIGN.md §1), every one written under a temporary name and
-// renamed when complete, so a killed run leaves each file whole or absent:
+// The run folder's result files, written by bfsph-solve and read by bfsph-postprocess, restarts and
+// python/bfsph (layout in docs/file-formats.md); each is written under a temporary name and renamed
+// when complete, so a killed run leaves each file whole or absent:
 //   OUT/run.h5                      once at start; rewritten with the end-of-run data at the end
 //   OUT/snapshots/snap_NNNNNN.h5    fluid particles at one output time, float32, deflated
 //   OUT/checkpoint.h5               the full double-precision SolverState, for restart
@@ -13,9 +14,9 @@
 
 #include "bfsph/bottom_spline.hpp"
 #include "bfsph/case_file.hpp"
-#include "solver_state.hpp"
+#include "bfsph/solver_state.hpp"
 
-namespace bfsph::solver {
+namespace bfsph {
 
 inline constexpr const char* run_file_format = "bfsph-run";
 inline constexpr const char* snapshot_format = "bfsph-snapshot";
@@ -185,4 +186,4 @@ SolverState read_checkpoint(const std::filesystem::path& path);
 StepLog read_checkpoint_log(const std::filesystem::path& path,
                             const std::vector<MonitorSeries>& layout = {});
 
-}  // namespace bfsph::solver
+}  // namespace bfsph

@@ -4,9 +4,9 @@
 
 #include <string>
 
-namespace bfsph::solver {
+namespace bfsph {
 
 // ISO 8601, e.g. "2024-05-01T10:34:56Z".
 std::string utc_timestamp();
 
-}  // namespace bfsph::solver
+}  // namespace bfsph

@@ -6,11 +6,10 @@
 
 #include "bfsph/error.hpp"
 #include "bfsph/h5_file.hpp"
-#include "io/peak_memory.hpp"
-#include "io/run_files.hpp"
+#include "bfsph/run_folder.hpp"
 #include "temp_dir.hpp"
 
-namespace bfsph::solver {
+namespace bfsph {
 namespace {
 
 namespace fs = std::filesystem;
@@ -383,7 +382,7 @@ TEST(RunFile, FinishKeepsTheStartAndAddsTheEnd) {
   finish_run_file(dir.path(), summary);
   // A second call (e.g. at the next checkpoint) replaces the end-of-run data.
   summary.status = "completed";
-  summary.peak_rss_bytes = peak_resident_bytes();
+  summary.peak_rss_bytes = std::int64_t{64} << 20;  // any value: what is written is read back
   summary.peak_rss_start_bytes = summary.peak_rss_bytes - 300;
   summary.phase_peak_raise_bytes = {100, 200};
   summary.phase_step_seconds = {{0.125, 0.125}, {0.5, 0.5}};
@@ -476,4 +475,4 @@ TEST(RunFile, StaleTemporariesOfTheSolverAreRemovedAndNothingElse) {
 }
 
 }  // namespace
-}  // namespace bfsph::solver
+}  // namespace bfsph

@@ -52,11 +52,7 @@ double mean_density_error(const PointSet& fluid, std::span<const std::int32_t> f
                           double dx) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (fluid.xi.empty()) return nan;
-  using operators::Kernel;
-  using operators::KernelKind;
-  const auto kind =
-      kernel_name == "quintic_spline" ? KernelKind::quintic_spline : KernelKind::wendland_c2;
-  const auto kernel = Kernel::from_spacing(dx, kind, h_over_dx);
+  const auto kernel = operators::Kernel::named(kernel_name, dx, h_over_dx);
   const double radius = kernel.support_radius();
 
   // C0: the same sum on an infinite square lattice of spacing dx, volume dx² each.

@@ -9,11 +9,7 @@ namespace bfsph::post {
 
 ProbeReading probe_reading(const FluidParticles& fluid, double xi, double zeta,
                            const std::string& kernel_name, double h_over_dx, double dx) {
-  using operators::Kernel;
-  using operators::KernelKind;
-  const auto kind =
-      kernel_name == "quintic_spline" ? KernelKind::quintic_spline : KernelKind::wendland_c2;
-  const auto kernel = Kernel::from_spacing(dx, kind, h_over_dx);
+  const auto kernel = operators::Kernel::named(kernel_name, dx, h_over_dx);
   const double radius = kernel.support_radius();
   double weight = 0, u = 0, v = 0, p = 0;
   for (std::size_t j = 0; j < fluid.xi.size(); ++j) {

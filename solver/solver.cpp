@@ -37,9 +37,7 @@ double wall_seconds() {
 }
 
 operators::Kernel kernel_of(const CaseConfig& c) {
-  const auto kind = c.particles.kernel == "quintic_spline" ? operators::KernelKind::quintic_spline
-                                                           : operators::KernelKind::wendland_c2;
-  return operators::Kernel::from_spacing(c.particles.dx, kind, c.particles.h_over_dx);
+  return operators::Kernel::named(c.particles.kernel, c.particles.dx, c.particles.h_over_dx);
 }
 
 // The next output time after `time`: the next multiple of the interval, the end at the latest,

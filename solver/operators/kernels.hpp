@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace bfsph::operators {
 
@@ -62,6 +63,11 @@ struct Kernel {
   static Kernel from_spacing(double dx, KernelKind kind = KernelKind::wendland_c2,
                              double ratio = kDefaultSmoothingRatio) {
     return Kernel{kind, smoothing_length(dx, ratio)};
+  }
+  // The kernel a case names (particles.kernel: "wendland_c2" or "quintic_spline").
+  static Kernel named(const std::string& name, double dx, double ratio) {
+    return from_spacing(
+        dx, name == "quintic_spline" ? KernelKind::quintic_spline : KernelKind::wendland_c2, ratio);
   }
 
   double support_radius() const { return kind == KernelKind::wendland_c2 ? 2.0 * h : 3.0 * h; }

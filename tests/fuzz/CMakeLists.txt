@@ -22,23 +22,19 @@ set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefin
 add_executable(fuzz_case_config fuzz_case_config.cpp ${root}/common/src/case_config.cpp)
 target_include_directories(fuzz_case_config PRIVATE ${root}/common/include ${TOML11_INCLUDE_DIR})
 
-# bed_profile_table.cpp also holds read_bed_profile, which calls the CAD reader: link it and gmsh.
-add_executable(fuzz_bed_profile_table fuzz_bed_profile_table.cpp
-  ${root}/preprocess/bed_profile_table.cpp ${root}/preprocess/bed_profile_cad.cpp
-  ${root}/preprocess/geo_script_check.cpp)
-target_include_directories(fuzz_bed_profile_table PRIVATE ${root}/preprocess ${root}/common/include)
-target_include_directories(fuzz_bed_profile_table SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
-target_link_libraries(fuzz_bed_profile_table PRIVATE ${GMSH_LIBRARY})
+# The bed readers: bed_profile_table.cpp also holds read_bed_profile, which calls the CAD reader,
+# so both link it and gmsh. fuzz_bed_profile_cad: models that gmsh builds from the input (gmsh
+# itself is not instrumented).
+foreach(t fuzz_bed_profile_table fuzz_bed_profile_cad)
+  add_executable(${t} ${t}.cpp ${root}/preprocess/bed_profile_table.cpp
+    ${root}/preprocess/bed_profile_cad.cpp ${root}/preprocess/geo_script_check.cpp)
+  target_include_directories(${t} PRIVATE ${root}/preprocess ${root}/common/include)
+  target_include_directories(${t} SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+  target_link_libraries(${t} PRIVATE ${GMSH_LIBRARY})
+endforeach()
 
-# The CAD bed import: models that gmsh builds from the input (gmsh itself is not instrumented).
-add_executable(fuzz_bed_profile_cad fuzz_bed_profile_cad.cpp
-  ${root}/preprocess/bed_profile_table.cpp ${root}/preprocess/bed_profile_cad.cpp
-  ${root}/preprocess/geo_script_check.cpp)
-target_include_directories(fuzz_bed_profile_cad PRIVATE ${root}/preprocess ${root}/common/include)
-target_include_directories(fuzz_bed_profile_cad SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
-target_link_libraries(fuzz_bed_profile_cad PRIVATE ${GMSH_LIBRARY})
-
-# The HDF5 readers: the common file layer and the solver's run files, with the HDF5 and Eigen they use.
+# The HDF5 readers: the common file layer with the run folder's files, with the HDF5 and Eigen
+# they use.
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # run.h5 records the version and commit (cmake/write_version.cmake, as in the main build).
@@ -52,7 +48,7 @@ add_executable(fuzz_h5_readers fuzz_h5_readers.cpp ${version_source}
   ${root}/common/src/h5_file.cpp ${root}/common/src/atomic_file.cpp
   ${root}/common/src/case_file.cpp ${root}/common/src/particles_h5.cpp
   ${root}/common/src/run_folder.cpp ${root}/common/src/timestamp.cpp)
-target_include_directories(fuzz_h5_readers PRIVATE ${root}/common/include ${root}/solver
+target_include_directories(fuzz_h5_readers PRIVATE ${root}/common/include
   ${TOML11_INCLUDE_DIR})
 target_include_directories(fuzz_h5_readers SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fuzz_h5_readers PRIVATE ${HDF5_C_LIBRARIES} Eigen3::Eigen)

@@ -106,6 +106,18 @@ TEST_P(InclineBlock, CentreOfMassAcceleratesAtGSinTheta) {
 
 INSTANTIATE_TEST_SUITE_P(Slopes, InclineBlock, ::testing::Values(0.05, 0.2, 0.5, 1.0));
 
+// The surface at the left wall at every snapshot: the highest particle of the wall column.
+void wall_column_top(const fs::path& out, std::vector<double>& t, std::vector<double>& top) {
+  for (const auto& p : list_snapshots(out)) {
+    const auto s = read_snapshot(p);
+    double y = -1;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.x[i] < 0.05) y = std::max(y, s.y[i]);
+    t.push_back(s.time);
+    top.push_back(y);
+  }
+}
+
 // The first sloshing mode of a 2 m tank of depth 0.3 m, released from a tilted surface (±0.01 m,
 // linear): ω² = g k tanh(k H), k = π / L, a period of 2.415 s. Measured 2026-12-22 (printed with
 // ctest -V): 2.49 s (+3.1 %), high waters 7.1, 7.7 and 6.7 mm.
@@ -123,14 +135,7 @@ TEST(StandingWave, SloshesAtLinearTheorysPeriodWithoutGrowing) {
   ASSERT_EQ(preprocess_and_solve(case_file, out), 0);
   // The surface at the left wall: the highest particle of the wall column.
   std::vector<double> t, top;
-  for (const auto& p : list_snapshots(out)) {
-    const auto s = read_snapshot(p);
-    double y = -1;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (s.x[i] < 0.05) y = std::max(y, s.y[i]);
-    t.push_back(s.time);
-    top.push_back(y);
-  }
+  wall_column_top(out, t, top);
   double mean = 0;
   for (double y : top) mean += y / static_cast<double>(top.size());
   std::vector<double> peak_t, peak;
@@ -305,14 +310,7 @@ HighWaters slosh(const testing::TempDir& dir, const std::string& name, double sl
   const auto out = dir.path() / name;
   EXPECT_EQ(preprocess_and_solve(dir.write(name + ".toml", toml.str()), out), 0);
   std::vector<double> t, top;  // the highest particle of the wall column
-  for (const auto& p : list_snapshots(out)) {
-    const auto s = read_snapshot(p);
-    double y = -1;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (s.x[i] < 0.05) y = std::max(y, s.y[i]);
-    t.push_back(s.time);
-    top.push_back(y);
-  }
+  wall_column_top(out, t, top);
   HighWaters high;
   if (top.empty()) return high;
   double mean = 0;

@@ -25,6 +25,7 @@ add_subdirectory(solver)
 add_subdirectory(postprocess)
 add_subdirectory(robustness)
 add_subdirectory(scripts)
+add_subdirectory(regression)  # after scripts, which finds BFSPH_PYTHON3
 
 # scripts/bench.py (`make bench`): its parsing and target logic, without running the solver.
 add_test(NAME bench_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bench.py)

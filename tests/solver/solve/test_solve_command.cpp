@@ -305,7 +305,7 @@ TEST(SolveCommand, ShortFlatDamBreakMovesItsFront) {
       ASSERT_GT(s.zeta[i], 0.0) << "t = " << s.time << " id " << s.id[i];
     }
   expect_no_temporary_files(out);
-  // What produced the run: the version and commit --version prints, in run.h5 and solve.log.
+  // What produced the run: the version and commit --version prints, in run.h5.
   const auto version = testing::run_command(std::string(BFSPH_SOLVE) + " --version");
   ASSERT_EQ(version.status, 0) << version.output;
   const auto file = H5File::open_read(run_file_path(out));
@@ -313,9 +313,7 @@ TEST(SolveCommand, ShortFlatDamBreakMovesItsFront) {
   EXPECT_TRUE(std::regex_match(commit, std::regex("[0-9a-f]{40}(-dirty)?|unknown"))) << commit;
   EXPECT_EQ(version.output, "bfsph-solve " + file.attribute_text("/", "bfsph_version") +
                                 " (commit " + commit + ")\n");
-  EXPECT_NE(solve_log(out).find("bfsph-solve " + file.attribute_text("/", "bfsph_version") +
-                                " (commit " + commit + ")"),
-            std::string::npos);
+  EXPECT_EQ(read_process_records(out).at(0).commit, commit);
 }
 
 // OpenMP's default was every core of the machine: a batch job given one core ran two threads on it.
@@ -419,8 +417,6 @@ TEST_P(Restart, ReproducesAnUninterruptedRunBitForBit) {
   if (variant == RestartVariant::multigrid) {
     EXPECT_LT(stopped.step, k) << "the variant must stop between two hierarchy builds";
     EXPECT_GT(stopped.step, k - 4);
-    EXPECT_NE(solve_log(b).find("checkpoint at step " + std::to_string(stopped.step)),
-              std::string::npos);
   } else {
     EXPECT_EQ(stopped.step, k);
   }
@@ -694,10 +690,6 @@ TEST(SolveCommand, EnergyRiseBeyondTheGuardIsNamed) {
   testing::TempDir dir;
   const auto out = rigged_case(dir, tiny_dam_break, [](CaseData&) {});
   ASSERT_EQ(solve(out, "--quiet --threads 1 --max-steps 2").status, 0);
-  {
-    const auto text = solve_log(out);
-    EXPECT_NE(text.find("energy budget of this run: pressure"), std::string::npos) << text;
-  }
   auto state = read_checkpoint(checkpoint_path(out));
   for (std::size_t i = 0; i < state.particles.size(); ++i)
     if (state.particles.kind[i] == 0) state.particles.u[i] += 1.5;

@@ -16,7 +16,10 @@ particle-steps per second, PPE share, status and the case's error metric(s):
     keys containing "error" or "rmse" are plotted.
 Each case README's block between "<!-- make report: begin -->" and "<!-- make report: end -->"
 is rewritten with that case's rows (a README without the markers, or a case without a run
-folder, is left alone), so the READMEs' current tables are the batch's.
+folder, is left alone), so the READMEs' current tables are the batch's; the same block of the
+top README.md (--readme) gets one row per run of the batch (`make cases`: each case's
+validation.runs) with its error metrics, wall time and threads. Run folders are named, not
+linked: runs/ is not part of the repository.
 Whatever is absent is skipped and said so. A folder without summary.json, or with a status other
 than "completed", is still a row; a case of GEOMETRIES/ with no run folder is listed as not run.
 Per case, a log-log plot of each error metric against wall time, one point per run (labelled by
@@ -359,8 +362,9 @@ RUN_COLUMNS = ("dx [m] | end time [s] | fluid particles | steps | wall [s] | thr
                "particle-steps/s | PPE share | status | error metric | folder")
 
 
-def run_row(r, rel_runs, with_case=True):
-    """One markdown table row of a run; folder links relative to the table's file (rel_runs)."""
+def run_row(r, with_case=True):
+    """One markdown table row of a run. The folder is named, not linked: runs/ is not part of the
+    repository, so a link would break in every clone."""
     metrics = [f"{md_escape(m['label'])} = {fmt(m['value'])}{(' ' + m['unit']) if m['unit'] else ''}"
                for m in r["metrics"]] + [md_escape(n) for n in r["notes"]]
     status = r["status"] if r["ok"] else f"**{r['status']}**"
@@ -368,12 +372,36 @@ def run_row(r, rel_runs, with_case=True):
     cells = [md_escape(r["case"])] if with_case else []
     cells += [fmt(r["dx"], 6), fmt(r["t_end"], 6),
               fmt_int(r["fluid_particles"]), fmt_int(r["steps"]),
-              "—" if r["wall_seconds"] is None else f"{r['wall_seconds']:.1f}",
+              fmt_wall(r["wall_seconds"]),
               fmt(r["threads"]), fmt_int(r["particle_steps_per_second"]),
               "—" if share is None else f"{100 * share:.0f} %", md_escape(status),
               "<br>".join(metrics) if metrics else "no error metric",
-              f"[`{md_escape(r['name'])}`]({rel_runs}/{r['name']}/)"]
+              f"`{md_escape(r['name'])}`"]
     return "| " + " | ".join(cells) + " |"
+
+
+def fmt_wall(seconds):
+    return "—" if seconds is None else f"{seconds:.1f}"
+
+
+def summary_row(r, tag=None):
+    """One row of the README's results table: a run of the batch (its case and TAG) with its
+    error metrics (the plotted ones: the errors against a reference), their values, its wall time
+    and threads."""
+    errors = [m for m in r["metrics"] if m["plot"]]
+    labels = [md_escape(m["label"]) for m in errors] or [md_escape(n) for n in r["notes"]] \
+        or ["no error metric"]
+    values = [fmt(m["value"]) + (f" {m['unit']}" if m["unit"] else "") for m in errors] or ["—"]
+    if not r["ok"]:
+        labels.insert(0, f"**{md_escape(r['status'])}**")
+        values.insert(0, "")
+    case = md_escape(r["case"]) + (f" ({md_escape(tag)})" if tag else "")
+    cells = [case, fmt(r["dx"], 6), fmt(r["t_end"], 6), "<br>".join(labels),
+             "<br>".join(values), fmt_wall(r["wall_seconds"]), fmt(r["threads"])]
+    return "| " + " | ".join(cells) + " |"
+
+
+README_COLUMNS = "case | dx [m] | end time [s] | error metric | value | wall [s] | threads"
 
 
 README_BEGIN = "<!-- make report: begin -->"
@@ -394,8 +422,7 @@ def update_case_readmes(geometries_dir, runs_dir, runs):
         begin, end = text.find(README_BEGIN), text.find(README_END)
         if begin < 0 or end < begin:
             continue
-        rel_runs = os.path.relpath(runs_dir, os.path.dirname(path))
-        rows = [run_row(r, rel_runs, with_case=False) for r in runs if r["case"] == case]
+        rows = [run_row(r, with_case=False) for r in runs if r["case"] == case]
         block = [README_BEGIN,
                  f"Written by `make report` from the run folders `{os.path.basename(runs_dir)}/"
                  f"{case}-*` (one row per folder; `make cases` makes the runs listed in "
@@ -409,7 +436,67 @@ def update_case_readmes(geometries_dir, runs_dir, runs):
             os.replace(path + ".tmp", path)
 
 
-def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
+def case_dx_text(case_toml):
+    """The case's dx as scripts/run_case.sh reads it (the first `dx = ...` line), for folder
+    names."""
+    try:
+        with open(case_toml) as f:
+            for line in f:
+                m = re.match(r"dx *= *([0-9.eE+-]*)", line)
+                if m:
+                    return m.group(1)
+    except OSError:
+        pass
+    return ""
+
+
+def batch_folders(geometries_dir, cases):
+    """The run folders `make cases` makes (scripts/run_cases.sh): per case, one per line of its
+    validation.runs (DX TEND TAG ..., "-" for the case's own value or no tag), or the case at its
+    own dx when it has no such file; named as scripts/run_case.sh names them. {folder: tag}."""
+    folders = {}
+    for case in cases:
+        own_dx = case_dx_text(os.path.join(geometries_dir, case, "case.toml"))
+        try:
+            with open(os.path.join(geometries_dir, case, "validation.runs")) as f:
+                lines = [l.split("#", 1)[0].split() for l in f]
+        except OSError:
+            lines = [["-", "-", "-"]]
+        for fields in lines:
+            if len(fields) < 3:
+                continue
+            dx, tend, tag = (None if v == "-" else v for v in fields[:3])
+            folders[f"{case}-{dx or own_dx}" + (f"-t{tend}" if tend else "") +
+                    (f"-{tag}" if tag else "")] = tag
+    return folders
+
+
+def update_readme(readme, report_md, runs, folders):
+    """Rewrites the marked block of the top README with one row per run of the batch (`folders`)
+    that has a run folder; left alone without the markers or without any such run."""
+    try:
+        text = open(readme).read()
+    except OSError:
+        return
+    begin, end = text.find(README_BEGIN), text.find(README_END)
+    batch = [r for r in runs if r["name"] in folders]
+    if begin < 0 or end < begin or not batch:
+        return
+    link = os.path.relpath(report_md, os.path.dirname(readme))
+    block = [README_BEGIN,
+             "Written by `make report` from the runs of `make cases` (the ones each case's "
+             f"`validation.runs` lists), wall times on {machine()}; every run folder, with its "
+             f"particles, steps and PPE share, is in [`{link}`]({link}). Do not edit by hand.", "",
+             "| " + README_COLUMNS + " |", "|" + "---|" * (README_COLUMNS.count("|") + 1),
+             *[summary_row(r, folders[r["name"]]) for r in sorted(batch, key=sort_key)], ""]
+    new = text[:begin] + "\n".join(block) + text[end:]
+    if new != text:
+        with open(readme + ".tmp", "w") as f:
+            f.write(new)
+        os.replace(readme + ".tmp", readme)
+
+
+def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=(), readme=None):
     all_cases = sorted(d for d in os.listdir(geometries_dir)
                        if os.path.isfile(os.path.join(geometries_dir, d, "case.toml"))) \
         if os.path.isdir(geometries_dir) else []
@@ -450,7 +537,7 @@ def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
          f"{sum(not r['ok'] for r in runs)} missing, failed or incomplete)", ""]
     L += ["## Runs", "",
           "| case | " + RUN_COLUMNS + " |", "|---|" + "---|" * (RUN_COLUMNS.count("|") + 1)]
-    L += [run_row(r, rel_runs) for r in runs]
+    L += [run_row(r) for r in runs]
     if not runs:
         L.append("| (no run folders) | | | | | | | | | | | |")
     not_run = [c for c in cases if c not in run_cases]
@@ -479,6 +566,8 @@ def write_report(runs_dir, geometries_dir, out_dir, repo, skip_cases=()):
         f.write("\n".join(L))
     os.replace(md + ".tmp", md)
     update_case_readmes(geometries_dir, runs_dir, runs)
+    if readme:
+        update_readme(readme, md, runs, batch_folders(geometries_dir, cases))
     return md, runs
 
 
@@ -488,11 +577,16 @@ def main(argv=None):
     p.add_argument("--runs", default=os.path.join(here, "runs"))
     p.add_argument("--geometries", default=os.path.join(here, "geometries"))
     p.add_argument("--out", default=os.path.join(here, "reports"))
+    p.add_argument("--readme", default=None,
+                   help="the README whose marked block gets the batch's table (default: the "
+                   "README.md next to the geometries folder)")
     p.add_argument("--skip-cases", default="",
                    help="space-separated cases reported elsewhere (the hard cases, the benchmark)")
     a = p.parse_args(argv)
-    md, runs = write_report(os.path.abspath(a.runs), os.path.abspath(a.geometries),
-                            os.path.abspath(a.out), here, set(a.skip_cases.split()))
+    geometries = os.path.abspath(a.geometries)
+    readme = a.readme or os.path.join(os.path.dirname(geometries), "README.md")
+    md, runs = write_report(os.path.abspath(a.runs), geometries, os.path.abspath(a.out), here,
+                            set(a.skip_cases.split()), os.path.abspath(readme))
     print(f"report: {md} ({len(runs)} run folders, "
           f"{sum(not r['ok'] for r in runs)} missing, failed or incomplete)")
     return 0

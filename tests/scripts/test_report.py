@@ -68,6 +68,12 @@ class ReportTest(unittest.TestCase):
         for case, text in cls.readme_text.items():
             with open(os.path.join(geo, case, "README.md"), "w") as f:
                 f.write(text)
+        # The batch of flume (`make cases`): its validation.runs; the top README's marked block.
+        with open(os.path.join(geo, "flume", "validation.runs"), "w") as f:
+            f.write("# DX TEND TAG\n0.01 1 -\n0.02 1 -   # coarse\n0.005 1 -\n0.04 1 -\n0.02 - x\n")
+        cls.top_readme = os.path.join(root, "README.md")
+        with open(cls.top_readme, "w") as f:
+            f.write("# top\n\n<!-- make report: begin -->\nold\n<!-- make report: end -->\nend\n")
         cls.geo = geo
         cls.out = os.path.join(root, "reports")
         cls.cmd = [sys.executable, REPORT, "--runs", runs, "--geometries", geo, "--out", cls.out]
@@ -82,7 +88,7 @@ class ReportTest(unittest.TestCase):
         cls.tmp.cleanup()
 
     def row(self, folder):
-        return next(v for k, v in self.rows.items() if k.startswith(f"[`{folder}`]"))
+        return next(v for k, v in self.rows.items() if k == f"`{folder}`")
 
     def test_completed_rows(self):
         case, dx, tend, particles, steps, wall, threads, rate, ppe, status, metric, _ = \
@@ -149,7 +155,24 @@ class ReportTest(unittest.TestCase):
         rows = [l for l in text.splitlines() if l.startswith("| 0.0")]
         self.assertEqual(len(rows), 3)  # flume-0.02, -0.01 and the unsolved -0.005
         self.assertIn("| 0.02 | 1 | 1 000 | 50 | 2.0 |", rows[0])
-        self.assertIn("(../../runs/flume-0.02-t1/)", rows[0])
+        self.assertTrue(rows[0].endswith("| `flume-0.02-t1` |"), rows[0])  # named, not linked
+        self.assertNotIn("](", text)
+
+    def test_the_top_readme_block_is_one_row_per_batch_run(self):
+        with open(self.top_readme) as f:
+            text = f.read()
+        self.assertTrue(text.startswith("# top\n\n<!-- make report: begin -->\nWritten by"))
+        self.assertTrue(text.endswith("<!-- make report: end -->\nend\n"))
+        self.assertIn("[`reports/validation.md`](reports/validation.md)", text)
+        rows = [[c.strip() for c in l.split("|")[1:-1]] for l in text.splitlines()
+                if l.startswith("| flume")]
+        # the batch's folders that exist, coarse first; flume-0.04-t1 was never made
+        self.assertEqual([r[1] for r in rows], ["0.02", "0.01", "0.005"])
+        self.assertEqual(rows[0], ["flume", "0.02", "1", "gauge G1 RMSE vs measured", "0.012 m",
+                                   "2.0", "—"])
+        self.assertEqual(rows[2][3], "**no summary.json (not postprocessed); no run.h5 (not "
+                                     "solved)**<br>no error metric")
+        self.assertNotIn("basin", text)  # not a run of the batch
 
     def test_readmes_without_markers_or_runs_are_untouched(self):
         self.assertEqual(self.readme("unrun_case"), self.readme_text["unrun_case"])

@@ -12,6 +12,7 @@
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make alpha-sweep          ppe.alpha over still water and a coarse dam break -> reports/alpha_sweep.md
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
+#   make case-format          docs/case-format.md's key reference from bfsph-preprocess --list-parameters
 #   make fuzz [FUZZ_SECONDS=60 FUZZ_TARGETS=]   libFuzzer on the case file and --set, the bed
 #                             tables, CAD beds and the HDF5 readers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
@@ -41,7 +42,7 @@ BIN := $(BUILD)/bin
 HARD_CASES := steep_bump dam_break_overturning cadam_long lee_wet_dry noisy_bathymetry basin_million
 CASES := $(filter-out $(HARD_CASES) bench_basin,$(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml))))
 
-.PHONY: help deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
+.PHONY: help deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference case-format format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -135,6 +136,10 @@ new-case:
 BENCH_ARGS ?=
 bench: build
 	BFSPH_BENCH_FROM_MAKE=1 /usr/bin/python3 scripts/bench.py --bin $(BIN) $(BENCH_ARGS)
+
+# The case keys' reference in docs/case-format.md (a test in `make test` holds it current).
+case-format: build
+	@/usr/bin/python3 scripts/case_format.py --preprocess $(BIN)/bfsph-preprocess docs/case-format.md
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

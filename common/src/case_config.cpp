@@ -170,7 +170,7 @@ const ParameterTable<PpeConfig>& ppe_table() {
                   "divergence of u* in the PPE source: the corrected one, or the negative "
                   "adjoint of the corrector's gradient (the projection can then only remove "
                   "kinetic energy, but it also brakes uniform motion where the support is cut: "
-                  "an experiment, see README 'Energy')")
+                  "an experiment, see docs/decisions.md)")
           .boolean("clip_negative_pressure", &PpeConfig::clip_negative_pressure, true,
                    "set fluid p < 0 to 0 after each solve (MPS practice, Koshizuka & Oka 1996): "
                    "no tension pulls splashes apart; ignored in a closed domain")

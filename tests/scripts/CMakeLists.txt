@@ -34,3 +34,7 @@ add_test(NAME scripts.python_reader
   COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_reader.py
     $<TARGET_FILE_DIR:bfsph-solve>)
 set_tests_properties(scripts.python_reader PROPERTIES TIMEOUT 120)
+add_test(NAME scripts.case_format
+  COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_case_format.py
+    $<TARGET_FILE:bfsph-preprocess>)
+set_tests_properties(scripts.case_format PROPERTIES TIMEOUT 60)

@@ -30,7 +30,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The arrival of a wave at a gauge: the first time the depth exceeds this (DESIGN.md §1).
+// The arrival of a wave at a gauge: the first time the depth exceeds this (docs/file-formats.md,
+// summary.json).
 constexpr double arrival_depth = 0.02;
 
 struct GaugeReference {

@@ -1,6 +1,6 @@
 // Stage 3: a run folder's snapshots -> ParaView files, gauge depths, comparison with measurements,
-// summary.json and plots (DESIGN.md §1). Works on whatever snapshots exist, so a run still being
-// written, or one stopped early, can be looked at.
+// summary.json and plots (docs/file-formats.md). Works on whatever snapshots exist, so a run
+// still being written, or one stopped early, can be looked at.
 #pragma once
 
 #include <filesystem>

@@ -21,14 +21,14 @@ struct Polyline {
   double z_max = -std::numeric_limits<double>::infinity();  // the x-z plane is told by these
 };
 
-// gmsh keeps global state: one session per import, finalized on every exit path.
-struct GmshSession {
-  GmshSession() {
+// gmsh keeps global state: initialized once per import, finalized on every exit path.
+struct GmshScope {
+  GmshScope() {
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 1);
   }
-  ~GmshSession() { gmsh::finalize(); }
+  ~GmshScope() { gmsh::finalize(); }
 };
 
 std::string last_gmsh_error() {
@@ -226,7 +226,7 @@ BedProfile read_cad_bed(const std::filesystem::path& file, const std::string& gr
   auto ext = file.extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".geo") check_geo_script(file);
-  GmshSession session;
+  GmshScope gmsh_scope;
   // gmsh reports errors by throwing values that are not always std::exception.
   try {
     gmsh::open(name);

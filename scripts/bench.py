@@ -378,7 +378,10 @@ def size_result(args, case: str, dx: float, w: int, n: int, nthreads: int) -> di
     warm = solve(args, base / "case", base / "warmup", nthreads, w, None)
     if warm["exit_code"] != 0:
         raise RuntimeError(f"warm-up run of {case} dx={dx} failed: {warm.get('error')}")
-    res = {"case": case, "dx": dx, "dir": str(base), "particles": counts, "warmup_steps": w,
+    # The folder relative to the repository (performance.json names no machine's paths).
+    rel = os.path.relpath(base.resolve(), ROOT)
+    res = {"case": case, "dx": dx, "dir": str(base) if rel.startswith("..") else rel,
+           "particles": counts, "warmup_steps": w,
            "measured_steps": n, "runs": {}}
     for t in sorted({1, nthreads}):
         log(f"  restarts of 1+{n} steps on {t} thread(s)")
@@ -448,7 +451,7 @@ def derive(res: dict, nthreads: int) -> None:
     # from the measured window's mean dt (early in a dam break: the acceleration limit, an
     # optimistic step count) and from the CFL limit at the ideal dam-break front speed
     # 2 sqrt(g H0), H0 the deepest water at t = 0 (the steps once the front runs).
-    depth = max_fluid_depth(Path(res["dir"]) / "case" / "case.h5")
+    depth = max_fluid_depth(ROOT / res["dir"] / "case" / "case.h5")
     par = par or one
     res["case_end_time"] = settings["end"]
     res["projection"] = {
@@ -857,11 +860,10 @@ def bounds(report: dict) -> list:
                 compare = (" A whole run's step against the bench's (its first steps): "
                            + "; ".join(parts) + ". Besides the bore's PPE iterations, in a mixed "
                            "flow a particle's neighbours sit far apart in memory, so the gathers "
-                           "are slower than on the initial lattice (README, \"Where a real run's "
-                           "step goes\").")
+                           "are slower than on the initial lattice (docs/decisions.md).")
         L.append("\n  The step count is set by the CFL limit at the bore's speed (`time.cfl`), the "
-                 "step's cost by the phases above." + compare + " A run records the commit of "
-                 "neither binary nor tree; its start time says which code made it (README)."
+                 "step's cost by the phases above." + compare + " A run's run.h5 names the commit "
+                 "of its binary (bfsph_commit; runs made before that attribute do not)."
                  + extra + "\n")
     return L
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A synthetic surveyed bed profile for the README's "Importing your own bathymetry": a 4 m reach,
+"""A synthetic surveyed bed profile for the README's tutorial (your own bed profile): a 4 m reach,
 one point every 2 cm, a sand bar 0.15 m high (Gaussian, e-folding half-width 0.5 m, at x = 2 m) on
 a bed sloping 1 % down to the right, plus survey noise of 4 mm standard deviation
 (numpy default_rng(2026): every run writes the same file).

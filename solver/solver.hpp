@@ -1,4 +1,4 @@
-// bfsph-solve: the stabilized ISPH time loop in the bottom-fitted plane (DESIGN.md §4).
+// bfsph-solve: the stabilized ISPH time loop in the bottom-fitted plane (docs/method.md).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Writes bed.csv: a Gaussian bump h = A exp(-(x - xc)^2 / (2 s^2)) on a flat bed, sampled every
-# 5 mm. A = 0.1 m, xc = 1 m, s = 0.141 m gives max |h'| = A/s e^-1/2 = 0.43 (DESIGN.md §6).
+# 5 mm. A = 0.1 m, xc = 1 m, s = 0.141 m gives max |h'| = A/s e^-1/2 = 0.43.
 set -euo pipefail
 cd "$(dirname "$0")"
 awk 'BEGIN {

@@ -1,4 +1,4 @@
-// The solver's result files (layout in DESIGN.md §1), every one written under a temporary name and
+// The solver's result files (docs/file-formats.md), every one written under a temporary name and
 // renamed when complete, so a killed run leaves each file whole or absent:
 //   OUT/run.h5                      once at start; rewritten with the end-of-run data at the end
 //   OUT/snapshots/snap_NNNNNN.h5    fluid particles at one output time, float32, deflated

@@ -1,5 +1,5 @@
 // S_i = { j ≠ i : |r_j − r_i| < support }, with ∇w_ij cached per pair and r_ij = r_j − r_i, |r_ij|.
-// Cell-linked list (Hockney & Eastwood 1988) in the computational plane (ξ, ζ), DESIGN.md §2.
+// Cell-linked list (Hockney & Eastwood 1988) in the computational plane (ξ, ζ); docs/method.md.
 #pragma once
 
 #include <cmath>

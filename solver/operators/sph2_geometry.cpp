@@ -1,5 +1,5 @@
 // Per step: L_i, g_ij = V_j L_i ∇w_ij and M_i⁻¹ (SPH(2)), computed once, shared by all.
-// The precomputation behind Fujioka, Tsuji, Mitsume & Asai eqs. (10)–(17) (DESIGN.md §3).
+// The precomputation behind Fujioka, Tsuji, Mitsume & Asai eqs. (10)–(17) (docs/method.md).
 #include "operators/sph2_geometry.hpp"
 
 namespace bfsph::operators {

@@ -1,5 +1,5 @@
 // ⟨Dφ⟩_i = Σ_j a_ij (φ_j − φ_i): every operator here is such a stencil over the neighbour list.
-// Applying the stored weights is the only way an operator touches a field (DESIGN.md §3).
+// Applying the stored weights is the only way an operator touches a field (docs/method.md).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-# The stabilized ISPH time step, one sub-step per file (DESIGN.md §4), and the time loop.
+# The stabilized ISPH time step, one sub-step per file (docs/method.md), and the time loop.
 add_library(bfsph_solver STATIC
   bed_at_particles.cpp
   free_surface.cpp

@@ -1,6 +1,6 @@
-// u·n ≥ 0 within dx/2 of the bed for free-surface particles, n = (−h′, 1)/√(1 + h′²) (DESIGN.md
-// §2); the kinematic bed condition the PPE enforces for every other fluid particle (Fujioka et
-// al.).
+// u·n ≥ 0 within dx/2 of the bed for free-surface particles, n = (−h′, 1)/√(1 + h′²); the
+// kinematic bed condition the PPE enforces for every other fluid particle (Fujioka et al.;
+// docs/method.md, "Pair collisions and bed contact").
 #pragma once
 
 #include <cstdint>

@@ -21,7 +21,7 @@ void start_multigrid_runtime();
 // on one MPI rank and applies a single BoomerAMG V-cycle per solve(). ILU(0)'s iterations grow
 // with the particle count (16 at 2·10⁴ particles, 74 at 10⁶ in `make bench`) because it only
 // smooths the error locally; the V-cycle removes the smooth error on coarse levels too.
-// Settings, chosen on PPE matrices of CADAM at dx = 0.01 (1.4·10⁵ rows; README "Performance"):
+// Settings, chosen on PPE matrices of CADAM at dx = 0.01 (1.4·10⁵ rows; docs/decisions.md):
 // HMIS coarsening with extended+i interpolation (at most 4 entries per row) keeps the coarse
 // operators about as sparse as the 30-neighbour fine one, one level of aggressive coarsening
 // halves the set-up for a few more iterations, and forward hybrid Gauss–Seidel smoothing needs

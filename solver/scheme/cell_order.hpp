@@ -11,7 +11,7 @@ namespace bfsph::solver {
 
 // The seeding's own order, which a cloud the flow has mixed gets back: a particle's neighbours are
 // then a few columns away in memory (a randomly ordered cloud of 2.5·10⁵ fluid particles takes 3.1
-// times as long per step as the same cloud in seeding order; README, "Particle order"). Used every
+// times as long per step as the same cloud in seeding order; docs/decisions.md). Used every
 // particles.reorder_interval steps.
 class CellOrder {
  public:

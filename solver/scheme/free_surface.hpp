@@ -1,6 +1,7 @@
 // ∇·r_i = Σ_j V_j r_ij·∇w_ij (2 inside, less near the surface); n_i = −∇C_i/|∇C_i| physical.
 // Free-surface detection as in Lee et al., JCP 227 (2008) 8417; Dirichlet value p = ρ g d from the
-// particle's depth below the surface (DESIGN.md §6: p = 0 at the surface, not at the particle).
+// particle's depth below the surface (p = 0 at the surface, not at the particle;
+// docs/method.md).
 #pragma once
 
 #include <cstdint>

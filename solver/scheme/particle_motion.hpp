@@ -1,4 +1,4 @@
-// dξ/dt = u, dζ/dt = v − h′(ξ) u (DESIGN.md §2), plus the shift; no particle crosses ζ = 0 or a
+// dξ/dt = u, dζ/dt = v − h′(ξ) u (docs/method.md), plus the shift; no particle crosses ζ = 0 or a
 // side wall: one that would is put back a tenth of dx inside and loses its velocity into the wall.
 // Side walls act at every height (their particles stop at the domain height, the clamp does not).
 #pragma once

@@ -17,7 +17,7 @@ struct PredictorInputs {
 };
 
 // Fluid particles get u*; fixed particles get the wall's own velocity (zero: with q = p + ρgy the
-// Δt g of DESIGN.md §6 is already absorbed); the time loop then mirrors the fluid's u* onto them
+// wall's Δt g is already absorbed); the time loop then mirrors the fluid's u* onto them
 // for the divergence (free or no slip), which keeps still water exact.
 // lap_u, lap_v: scratch of the particle count (untouched when ν = 0).
 // Explicit diffusion is stable on a row only while Δt ν |d_i| ≤ 1, d_i = −(∇²)_ii = Σ_j a_ij;

@@ -1,5 +1,5 @@
 // Δt = min(Δt_max, C dx / max|û|, K dx²/ν, A √(dx / max|a|)), û = (u, v − h′u) the velocity in
-// the computational plane, where particles move (DESIGN.md §4 step 6).
+// the computational plane, where particles move (docs/method.md, "Time-step size").
 #pragma once
 
 #include <cstdint>

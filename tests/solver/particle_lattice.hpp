@@ -1,5 +1,5 @@
 // Test particle sets: square lattices in (ξ, ζ), optionally jittered by a seeded uniform ±j·dx.
-// Shared by the operator tests; volumes are dx² (det J = 1, DESIGN.md §2).
+// Shared by the operator tests; volumes are dx² (det J = 1).
 #pragma once
 
 #include <cmath>

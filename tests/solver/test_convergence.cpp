@@ -1,5 +1,5 @@
 // ‖⟨∇²φ⟩ − ∇²φ‖₂/‖∇²φ‖₂, φ = sin 2πx cos 2πy: SPH(2) converges on jittered particles, Morris not.
-// SPH(2): Fujioka, Tsuji, Mitsume & Asai; baseline: Morris, Fox & Zhu 1997; DESIGN.md §3.
+// SPH(2): Fujioka, Tsuji, Mitsume & Asai; baseline: Morris, Fox & Zhu 1997; docs/method.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // S_i = { j ≠ i : |r_j − r_i| < support } from the cell list equals the brute-force set.
-// Cell-linked list in (ξ, ζ) (DESIGN.md §2); also checks cached r_ij, |r_ij|, ∇w_ij and reuse.
+// Cell-linked list in (ξ, ζ) (docs/method.md); also checks cached r_ij, |r_ij|, ∇w_ij and reuse.
 #include <gtest/gtest.h>
 
 #include <algorithm>

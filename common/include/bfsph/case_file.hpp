@@ -1,4 +1,4 @@
-// OUT/case.h5: what the preprocessor hands the solver (layout in DESIGN.md §1).
+// OUT/case.h5: what the preprocessor hands the solver (docs/file-formats.md).
 //   /            attributes format = "bfsph-case", version, dx, n_fluid, n_wall, n_dummy
 //   /case        resolved case TOML (text)
 //   /bottom/{x, h_input, h, dh, d2h}            dense samples, for plots and checks

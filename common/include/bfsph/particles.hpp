@@ -1,5 +1,6 @@
 // Particles as structure-of-arrays. Positions are computational (ξ, ζ); velocities are physical
-// Cartesian (u, v), as in DESIGN.md §2. Volumes never change (the map's Jacobian is 1).
+// Cartesian (u, v) (docs/method.md, "The transform"). Volumes never change (the map's Jacobian
+// is 1).
 #pragma once
 
 #include <cstdint>

@@ -4,7 +4,7 @@
 #   make configure            configure a Release build in build/ (cmake)
 #   make build                configure and build Release into build/
 #   make test                 deps + build + every unit and regression test (ctest)
-#   make demo                 the seed's case, coarse and short, through all three stages
+#   make demo                 the seed's case, its first 0.3 s, through all three stages
 #   make case NAME=<case> [DX=<m>] [TEND=<s>] [TAG=<t> SET='k=v ...'] [THREADS=<n>]   one case
 #                             into runs/<case>-<dx>[-t<end>][-<tag>]/ (SET needs a TAG: its folder)
 #   make cases [TEND=<s>] [RUNS=<n>] [THREADS=<n>]   every run of every case's validation.runs (else its own
@@ -74,9 +74,11 @@ RUNS ?= 1
 cases: build
 	@$(THREADS_ENV) RUNS=$(RUNS) bash scripts/run_cases.sh $(BIN) "$(TEND)" $(CASES)
 
-# The seed's case, short: the first 0.3 s of the dam break (about two minutes on 2 cores).
+# The seed's case, short: the first 0.3 s of the dam break, a snapshot every 0.01 s (gauge G2490,
+# 0.1 m past the gate, sees the wave arrive), particle plots at 0.1, 0.2 and 0.3 s.
 demo: build
-	@bash scripts/run_case.sh soares_frazao_2007 0.005 0.3 $(BIN)
+	@PLOT_TIMES=0.1,0.2,0.3 bash scripts/run_case.sh soares_frazao_2007 0.005 0.3 $(BIN) demo \
+	  'time.output_interval=0.01'
 
 # Still water over the bump for 5 s: the solver issue's hydrostatic benchmark.
 bench-still-water: build

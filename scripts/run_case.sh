@@ -5,6 +5,8 @@
 #   scripts/run_case.sh --folder NAME [DX] [TEND] [BIN] [TAG]   prints the run folder, runs nothing
 # KEY=VALUE pairs are --set options of the preprocessor (a TAG names the folder they go to); an
 # argument may hold several, separated by blanks, and quotes in them stay (TOML strings).
+# PLOT_TIMES=t1,t2,... in the environment: the particle plots' times (bfsph-postprocess
+# --plot-times), instead of the case's [[plot]] times.
 # Exit status: 0 for a completed run (or one stopped by --max-steps); 3 for a run that failed
 # (stopped by a guard or an error, now or when it was made; its outputs are postprocessed all the
 # same); the solver's 128 + signal when it was interrupted (its checkpoint continues it, and
@@ -108,7 +110,7 @@ if [ ${#solve[@]} -gt 0 ]; then
     echo "run_case: the solve of $out stopped early; postprocessing what exists" >&2
   fi
 fi
-"$bin/bfsph-postprocess" "$out"
+"$bin/bfsph-postprocess" "$out" ${PLOT_TIMES:+--plot-times "$PLOT_TIMES"}
 echo "run_case: $out/particles.pvd (ParaView), $out/plots/, $out/summary.json"
 case "$(run_status)" in
   failed*) exit 3 ;;

@@ -38,3 +38,5 @@ add_test(NAME scripts.case_format
   COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_case_format.py
     $<TARGET_FILE:bfsph-preprocess>)
 set_tests_properties(scripts.case_format PROPERTIES TIMEOUT 60)
+add_test(NAME scripts.docs COMMAND ${BFSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py)
+set_tests_properties(scripts.docs PROPERTIES TIMEOUT 120)

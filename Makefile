@@ -4,7 +4,7 @@
 #   make configure            configure a Release build in build/ (cmake)
 #   make build                configure and build Release into build/
 #   make test                 deps + build + every unit and regression test (ctest)
-#   make demo                 the seed's case, coarse and short, through all three stages
+#   make demo                 the seed's case, its first 0.3 s, through all three stages
 #   make case NAME=<case> [DX=<m>] [TEND=<s>] [TAG=<t> SET='k=v ...'] [THREADS=<n>]   one case
 #                             into runs/<case>-<dx>[-t<end>][-<tag>]/ (SET needs a TAG: its folder)
 #   make cases [TEND=<s>] [RUNS=<n>] [THREADS=<n>]   every run of every case's validation.runs (else its own
@@ -12,6 +12,7 @@
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make alpha-sweep          ppe.alpha over still water and a coarse dam break -> reports/alpha_sweep.md
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
+#   make case-format          docs/case-format.md's key reference from bfsph-preprocess --list-parameters
 #   make fuzz [FUZZ_SECONDS=60 FUZZ_TARGETS=]   libFuzzer on the case file and --set, the bed
 #                             tables, CAD beds and the HDF5 readers (clang; not in test)
 #   make report               every runs/*/summary.json -> reports/validation.md + reports/plots/
@@ -41,7 +42,7 @@ BIN := $(BUILD)/bin
 HARD_CASES := steep_bump dam_break_overturning cadam_long lee_wet_dry noisy_bathymetry basin_million
 CASES := $(filter-out $(HARD_CASES) bench_basin,$(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml))))
 
-.PHONY: help deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
+.PHONY: help deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference case-format format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -73,9 +74,11 @@ RUNS ?= 1
 cases: build
 	@$(THREADS_ENV) RUNS=$(RUNS) bash scripts/run_cases.sh $(BIN) "$(TEND)" $(CASES)
 
-# The seed's case, short: the first 0.3 s of the dam break (about two minutes on 2 cores).
+# The seed's case, short: the first 0.3 s of the dam break, a snapshot every 0.01 s (gauge G2490,
+# 0.1 m past the gate, sees the wave arrive), particle plots at 0.1, 0.2 and 0.3 s.
 demo: build
-	@bash scripts/run_case.sh soares_frazao_2007 0.005 0.3 $(BIN)
+	@PLOT_TIMES=0.1,0.2,0.3 bash scripts/run_case.sh soares_frazao_2007 0.005 0.3 $(BIN) demo \
+	  'time.output_interval=0.01'
 
 # Still water over the bump for 5 s: the solver issue's hydrostatic benchmark.
 bench-still-water: build
@@ -135,6 +138,10 @@ new-case:
 BENCH_ARGS ?=
 bench: build
 	BFSPH_BENCH_FROM_MAKE=1 /usr/bin/python3 scripts/bench.py --bin $(BIN) $(BENCH_ARGS)
+
+# The case keys' reference in docs/case-format.md (a test in `make test` holds it current).
+case-format: build
+	@/usr/bin/python3 scripts/case_format.py --preprocess $(BIN)/bfsph-preprocess docs/case-format.md
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

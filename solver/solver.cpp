@@ -16,11 +16,11 @@
 #include "io/peak_memory.hpp"
 #include "io/signals.hpp"
 #include "operators/adjoint_divergence.hpp"
+#include "operators/number_density.hpp"
 #include "scheme/bed_contact.hpp"
 #include "scheme/bed_friction.hpp"
 #include "scheme/blow_up_guard.hpp"
 #include "scheme/corrector.hpp"
-#include "scheme/number_density.hpp"
 #include "scheme/pair_collision.hpp"
 #include "scheme/particle_motion.hpp"
 #include "scheme/particle_shifting.hpp"
@@ -145,7 +145,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
       classify_walls(pa.xi, pa.zeta, pa.kind, c.geometry.x_min, c.geometry.x_max,
                      c.geometry.lid ? c.geometry.height : std::numeric_limits<double>::infinity());
   bed_.update(case_data_.bottom, pa.xi, pa.zeta, pa.kind, true);
-  c0_ = lattice_number_density(neighbours_.kernel(), c.particles.dx);
+  c0_ = operators::lattice_number_density(neighbours_.kernel(), c.particles.dx);
   // Reference number density: a column fitted to the surface starts slightly denser or sparser
   // than the lattice, and must not read as compressed; taken from the seeding, so a restart
   // recomputes the same values.
@@ -165,7 +165,7 @@ Solver::Solver(const CaseConfig& config, CaseData case_data, SolveOptions option
     operators::NeighbourList initial_neighbours(neighbours_.kernel());
     initial_neighbours.build(seeding.xi, seeding.zeta);
     reference_density_.assign(n, c0_);
-    number_density(initial_neighbours, seeding.volume, reference_density_);
+    operators::number_density(initial_neighbours, seeding.volume, reference_density_);
     for (auto& r : reference_density_) r = std::max(r, c0_);
     // A checkpoint holds the particles in the order the last reordering left them.
     reference_density_ = in_state_order(seeding.id, pa.id, reference_density_);
@@ -342,7 +342,7 @@ void Solver::update_operators() {
   transformed_.update(geometry_, bed_.dh, bed_.d2h);
   colour_volume(pa.kind, wall_side_, pa.xi, pa.zeta, constants_.x_min, constants_.x_max,
                 constants_.dx, volume_, wet_rows_left_, wet_rows_right_, colour_volume_);
-  number_density(neighbours_, colour_volume_, density_);
+  operators::number_density(neighbours_, colour_volume_, density_);
   wall_extrapolation(neighbours_, pa.kind, wall_extrapolation_);
 }
 
@@ -391,9 +391,9 @@ void Solver::check_conservation() {
                             ? kinetic_ + potential_energy(pa.kind, volume_, constants_.rho,
                                                           constants_.g, bed_.y, energy_y_ref_)
                             : 0.0;
-  const auto verdict = conservation_.check(
-      energy,
-      mean_interior_density_error(neighbours_, pa.kind, state_.free_surface, density_, c0_));
+  const auto verdict =
+      conservation_.check(energy, operators::mean_interior_density_error(
+                                      neighbours_, pa.kind, state_.free_surface, density_, c0_));
   for (const auto& what : verdict.warnings) {
     log_.line("warning: " + what);
     std::cerr << "bfsph-solve: warning at t = " << state_.time << " s: " << what << "\n";

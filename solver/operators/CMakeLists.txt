@@ -9,6 +9,7 @@ add_library(bfsph_operators STATIC
   transformed_operators.cpp
   morris_laplacian.cpp
   adjoint_divergence.cpp
+  number_density.cpp
 )
 target_include_directories(bfsph_operators PUBLIC ${PROJECT_SOURCE_DIR}/solver)
 target_link_libraries(bfsph_operators PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)

@@ -3,7 +3,6 @@ add_library(bfsph_solver STATIC
   bed_at_particles.cpp
   free_surface.cpp
   wall_boundary.cpp
-  number_density.cpp
   bed_friction.cpp
   predictor.cpp
   assemble_ppe.cpp

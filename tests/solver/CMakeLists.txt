@@ -8,8 +8,11 @@ bfsph_add_test(test_solver_operators
   test_convergence.cpp
   test_adjoint_divergence.cpp
   test_rewritten_buffer.cpp
+  test_number_density.cpp
 )
 target_link_libraries(test_solver_operators PRIVATE bfsph_operators)
+# A scheme-like particle layout (walls, dummies, fluid) for the number density.
+target_include_directories(test_solver_operators PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scheme)
 add_subdirectory(io)
 add_subdirectory(scheme)
 add_subdirectory(solve)

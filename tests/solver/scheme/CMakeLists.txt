@@ -5,7 +5,6 @@ bfsph_add_test(test_solver_scheme
   test_bed_contact.cpp
   test_particle_motion.cpp
   test_pair_collision.cpp
-  test_number_density.cpp
   test_wall_boundary.cpp
   test_assemble_ppe.cpp
   test_free_surface.cpp

@@ -6,14 +6,11 @@
 #include <vector>
 
 #include "operators/neighbour_list.hpp"
-#include "scheme/number_density.hpp"
+#include "operators/number_density.hpp"
 #include "scheme_layout.hpp"
 
-namespace bfsph::solver {
+namespace bfsph::operators {
 namespace {
-
-using operators::Kernel;
-using operators::KernelKind;
 
 // C of the centre particle of a (2m+1)² lattice, with the neighbour list the solver uses.
 double centre_density(const Kernel& kernel, double dx, int m) {
@@ -24,7 +21,7 @@ double centre_density(const Kernel& kernel, double dx, int m) {
       zeta.push_back(0.7 + b * dx);
       volume.push_back(dx * dx);
     }
-  operators::NeighbourList nl(kernel);
+  NeighbourList nl(kernel);
   nl.build(xi, zeta);
   std::vector<double> c(xi.size());
   number_density(nl, volume, c);
@@ -66,7 +63,7 @@ TEST(NumberDensity, SurfaceAndBedParticles) {
   // row, with air above, reads less.
   const auto s = test::make_scheme_layout(0.02, 12, 8, 12);
   const auto kernel = Kernel::from_spacing(s.dx);
-  operators::NeighbourList nl(kernel);
+  NeighbourList nl(kernel);
   nl.build(s.xi, s.zeta);
   std::vector<double> c(s.size());
   number_density(nl, s.volume, c);
@@ -86,7 +83,7 @@ TEST(NumberDensity, InteriorErrorIsZeroOnTheLatticeAndPositiveWhenSqueezed) {
     for (std::size_t i = 0; i < s.size(); ++i)
       if (s.kind[i] == 0) s.zeta[i] *= squeeze;
     const auto kernel = Kernel::from_spacing(s.dx);
-    operators::NeighbourList nl(kernel);
+    NeighbourList nl(kernel);
     nl.build(s.xi, s.zeta);
     std::vector<double> c(s.size());
     number_density(nl, s.volume, c);
@@ -103,7 +100,7 @@ TEST(NumberDensity, InteriorErrorIsZeroOnTheLatticeAndPositiveWhenSqueezed) {
   }
   // Nothing interior: NaN, not 0.
   auto s = test::make_scheme_layout(0.02, 4, 2, 4);
-  operators::NeighbourList nl(Kernel::from_spacing(s.dx));
+  NeighbourList nl(Kernel::from_spacing(s.dx));
   nl.build(s.xi, s.zeta);
   std::vector<double> c(s.size(), 1.0);
   std::vector<std::int32_t> surface(s.size(), 0);
@@ -112,4 +109,4 @@ TEST(NumberDensity, InteriorErrorIsZeroOnTheLatticeAndPositiveWhenSqueezed) {
 }
 
 }  // namespace
-}  // namespace bfsph::solver
+}  // namespace bfsph::operators

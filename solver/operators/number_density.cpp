@@ -1,11 +1,10 @@
-#include "scheme/number_density.hpp"
+#include "operators/number_density.hpp"
 
 #include <cmath>
 
-namespace bfsph::solver {
+namespace bfsph::operators {
 
-void number_density(const operators::NeighbourList& nl, std::span<const double> volume,
-                    std::span<double> c) {
+void number_density(const NeighbourList& nl, std::span<const double> volume, std::span<double> c) {
   const auto n = nl.particle_count();
   const auto nb = nl.neighbours();
   const auto& kernel = nl.kernel();
@@ -19,8 +18,7 @@ void number_density(const operators::NeighbourList& nl, std::span<const double> 
   }
 }
 
-double mean_interior_density_error(const operators::NeighbourList& nl,
-                                   std::span<const std::int32_t> kind,
+double mean_interior_density_error(const NeighbourList& nl, std::span<const std::int32_t> kind,
                                    std::span<const std::int32_t> free_surface,
                                    std::span<const double> c, double c0) {
   const auto nb = nl.neighbours();
@@ -41,7 +39,7 @@ double mean_interior_density_error(const operators::NeighbourList& nl,
   return count > 0 ? sum / static_cast<double>(count) : std::nan("");
 }
 
-double lattice_number_density(const operators::Kernel& kernel, double dx) {
+double lattice_number_density(const Kernel& kernel, double dx) {
   const int reach = static_cast<int>(std::ceil(kernel.support_radius() / dx)) + 1;
   double sum = 0;
   for (int a = -reach; a <= reach; ++a)
@@ -49,4 +47,4 @@ double lattice_number_density(const operators::Kernel& kernel, double dx) {
   return sum;
 }
 
-}  // namespace bfsph::solver
+}  // namespace bfsph::operators

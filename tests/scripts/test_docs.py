@@ -119,7 +119,8 @@ class DocsTest(unittest.TestCase):
                     broken.append(f"{where}: no heading #{anchor} in {resolved}")
         self.assertEqual(broken, [], "\n" + "\n".join(broken))
 
-    def test_nothing_refers_outside_the_repository(self):
+    def lines_matching(self, matches):
+        """'path:line: text' of every line of a tracked file for which matches(line) holds."""
         found = []
         for path in self.files:
             try:
@@ -128,21 +129,16 @@ class DocsTest(unittest.TestCase):
             except OSError:
                 continue
             for number, line in enumerate(text.splitlines(), 1):
-                if OUTSIDE.search(line):
+                if matches(line):
                     found.append(f"{path}:{number}: {line.strip()[:100]}")
+        return found
+
+    def test_nothing_refers_outside_the_repository(self):
+        found = self.lines_matching(lambda line: OUTSIDE.search(line))
         self.assertEqual(found, [], "\n" + "\n".join(found))
 
     def test_no_work_period_counter(self):
-        found = []
-        for path in self.files:
-            try:
-                with open(os.path.join(ROOT, path), "rb") as f:
-                    text = f.read().decode("utf-8", "ignore")
-            except OSError:
-                continue
-            for number, line in enumerate(text.splitlines(), 1):
-                if WORK_PERIOD.search(MPI_TERMS.sub("", line)):
-                    found.append(f"{path}:{number}: {line.strip()[:100]}")
+        found = self.lines_matching(lambda line: WORK_PERIOD.search(MPI_TERMS.sub("", line)))
         self.assertEqual(found, [], "\n" + "\n".join(found))
 
     def test_no_link_into_an_ignored_folder(self):

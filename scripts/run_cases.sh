@@ -4,6 +4,8 @@
 # or the case at its own dx when it has no such file. TEND on the command line overrides every
 # line's end time (a short smoke pass of the whole batch).
 #   [RUNS=N] scripts/run_cases.sh BIN TEND CASE...
+#   scripts/run_cases.sh --plan BIN TEND CASE...   prints the runs, one a line (NAME DX TEND TAG
+#                                                  [KEY=VALUE ...], "-" for empty), runs nothing
 # Every list is read before anything runs, so a bad line (or two lines for one run folder) stops
 # the batch before it starts. RUNS (default 1) runs that many at once, each on one thread unless
 # OMP_NUM_THREADS says otherwise, with its output in runs/batch-logs/<folder>.log; on 2 cores
@@ -11,6 +13,15 @@
 # naming them. Ctrl-C or SIGTERM stops the batch: the running solves write their checkpoints
 # (the same command continues them) and nothing new starts.
 set -euo pipefail
+plan_only=false
+if [ "${1:-}" = --plan ]; then
+  plan_only=true
+  shift
+fi
+if [ $# -lt 2 ]; then
+  echo "usage: scripts/run_cases.sh [--plan] BIN TEND CASE..." >&2
+  exit 2
+fi
 bin=$1
 tend_override=$2
 shift 2
@@ -56,6 +67,11 @@ for c in "$@"; do
     plan "$list:$line_no" "$c" "${f[@]}"
   done < "$list"
 done
+
+if $plan_only; then
+  ((${#planned[@]} == 0)) || printf '%s\n' "${planned[@]}"
+  exit 0
+fi
 
 if ((parallel > 1)); then
   export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}

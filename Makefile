@@ -9,6 +9,12 @@
 #                             into runs/<case>-<dx>[-t<end>][-<tag>]/ (SET needs a TAG: its folder)
 #   make cases [TEND=<s>] [RUNS=<n>] [THREADS=<n>]   every run of every case's validation.runs (else its own
 #                             dx); RUNS=2 runs two at once, one thread each (logs in runs/batch-logs/)
+#   make cases SCHEDULER=slurm [PARTITION=<p>] [TIME=<t>] [CPUS=<n>] [TEND=<s>]   the same runs as a
+#                             Slurm job array (one task a run, requeued from its checkpoint when
+#                             stopped), then make report as a job after them (docs/cluster.md)
+#   make cases-status [TEND=<s>]   each run's state (its run.h5) and the batch's jobs in squeue
+#   make test-slurm           opt-in: a single-node Slurm on this machine (scripts/slurm_cluster.sh),
+#                             three short runs through it, one stopped and requeued (not in test)
 #   make bench-still-water    still water over the bump, 5 s -> reports/still_water_bump.txt
 #   make alpha-sweep          ppe.alpha over still water and a coarse dam break -> reports/alpha_sweep.md
 #   make bench-operators      SPH(2) operator convergence + throughput -> reports/operators.*
@@ -41,7 +47,7 @@ BIN := $(BUILD)/bin
 HARD_CASES := steep_bump dam_break_overturning cadam_long lee_wet_dry noisy_bathymetry basin_million
 CASES := $(filter-out $(HARD_CASES) bench_basin,$(notdir $(patsubst %/case.toml,%,$(wildcard geometries/*/case.toml))))
 
-.PHONY: help deps configure build test demo case cases hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
+.PHONY: help deps configure build test demo case cases cases-status test-slurm hard-cases peer-cadam bench bench-operators bench-still-water alpha-sweep fuzz report new-case swe-reference format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -70,8 +76,26 @@ case: build
 
 # The validation batch: each case's validation.runs lists the runs its README reports.
 RUNS ?= 1
+# SCHEDULER=slurm: the same runs as one Slurm job array (scripts/slurm_cases.sh); CPUS threads a run.
+SCHEDULER ?= local
+PARTITION ?=
+TIME ?=
+CPUS ?= 1
 cases: build
+ifeq ($(SCHEDULER),slurm)
+	@bash scripts/slurm_cases.sh $(if $(PARTITION),--partition $(PARTITION)) $(if $(TIME),--time $(TIME)) --cpus $(CPUS) $(BIN) "$(TEND)" $(CASES)
+else ifeq ($(SCHEDULER),local)
 	@$(THREADS_ENV) RUNS=$(RUNS) bash scripts/run_cases.sh $(BIN) "$(TEND)" $(CASES)
+else
+	$(error SCHEDULER=$(SCHEDULER): expected local or slurm)
+endif
+
+cases-status:
+	@bash scripts/slurm_cases.sh --status $(BIN) "$(TEND)" $(CASES)
+
+# Opt-in, never part of `make test`: starts and stops its own single-node Slurm (needs root).
+test-slurm: build
+	@bash scripts/test_slurm.sh $(BIN)
 
 # The seed's case, short: the first 0.3 s of the dam break (about two minutes on 2 cores).
 demo: build

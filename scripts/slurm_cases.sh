@@ -28,7 +28,6 @@ bin=$1
 tend=$2
 shift 2
 logs=runs/batch-logs
-mkdir -p "$logs"
 plan=$(bash scripts/run_cases.sh --plan "$bin" "$tend" "$@")
 [ -n "$plan" ] || { echo "slurm_cases: no runs planned" >&2; exit 1; }
 
@@ -46,7 +45,7 @@ import os, sys
 import bfsph
 for folder in sys.argv[1:]:
     if not os.path.exists(os.path.join(folder, "run.h5")):
-        state = "queued or not started" if not os.path.exists(folder) else "not solved yet"
+        state = "not started" if not os.path.exists(folder) else "preprocessed, not solved yet"
         print(f"{folder}: {state}")
         continue
     run = bfsph.Run(folder)
@@ -63,12 +62,13 @@ PY
   if command -v squeue >/dev/null && [ -f "$logs/slurm-jobs.txt" ]; then
     ids=$(awk '{print $2}' "$logs/slurm-jobs.txt" | paste -sd,)
     echo "squeue (jobs $ids):"
-    squeue -j "$ids" -o '%.18i %.12j %.9T %.10M %.10l %R' 2>/dev/null || echo "  (squeue: no such jobs now)"
+    squeue -j "$ids" -o '%.18i %.12j %.9T %.10M %.10l %R' || echo "  (squeue failed: jobs long gone, or SLURM_CONF not set?)"
   fi
   exit 0
 fi
 
 command -v sbatch >/dev/null || { echo "slurm_cases: no sbatch: not on a Slurm submit host" >&2; exit 1; }
+mkdir -p "$logs"
 printf '%s\n' "$plan" > "$logs/slurm-plan.txt"
 n=$(wc -l < "$logs/slurm-plan.txt")
 opts=(--parsable --chdir="$PWD" --cpus-per-task="$cpus")

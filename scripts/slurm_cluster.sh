@@ -52,7 +52,8 @@ SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$socket
+# Requeued jobs wait for their credential to expire (default 120 s) before they start again.
+AuthInfo=socket=$socket,cred_expire=30
 CredType=cred/munge
 MpiDefault=none
 ProctrackType=proctrack/linuxproc

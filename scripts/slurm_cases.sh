@@ -10,7 +10,7 @@
 # file system every node shares (docs/cluster.md).
 set -euo pipefail
 usage="usage: scripts/slurm_cases.sh [--status | --partition P --time T --cpus N] BIN TEND CASE..."
-partition= time_limit= cpus=1 status_only=false
+partition='' time_limit='' cpus=1 status_only=false
 while [ $# -gt 0 ]; do
   case $1 in
     --partition) partition=$2; shift 2 ;;

@@ -22,7 +22,7 @@ pid_of() {  # pid_of DAEMON: its pid if it runs, else nothing
   local f=$state/$1.pid pid
   [ -f "$f" ] || return 0
   pid=$(cat "$f")
-  [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null && echo "$pid" || true
+  if [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; then echo "$pid"; fi
 }
 
 install_packages() {

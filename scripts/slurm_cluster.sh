@@ -1,20 +1,27 @@
 #!/usr/bin/env bash
 # A single-node Slurm on this machine (Debian's slurm-wlm and munge), for trying and testing the
 # batch path (`make cases SCHEDULER=slurm`, `make test-slurm`) without a cluster.
-#   scripts/slurm_cluster.sh start|stop|status|env
+#   scripts/slurm_cluster.sh start|stop|status|running|env
 # start: installs slurm-wlm and munge if missing (as root, apt-get), writes
-#   $BFSPH_SLURM_STATE/slurm.conf (default /tmp/bfsph-slurm: this host as controller and only node,
+#   $BFSPH_SLURM_STATE/slurm.conf (default build/slurm of this checkout: this host as controller and only node,
 #   all its CPUs, a partition "batch", no accounting), generates a munge key of its own there and
 #   starts munged, slurmctld and slurmd (as root), then waits for the node to be idle.
 # stop: stops the three daemons it started (by their pid files) and waits until they are gone.
-# status: the daemons' pids and `sinfo`. env: prints `export SLURM_CONF=...` for the shell
+# status: the daemons' pids and `sinfo`. running: the names of those still running, one a line.
+# env: prints `export SLURM_CONF=...` for the shell
 #   (`eval "$(scripts/slurm_cluster.sh env)"`) so that sinfo, squeue and sbatch find this cluster.
 set -euo pipefail
-usage="usage: scripts/slurm_cluster.sh start|stop|status|env"
+usage="usage: scripts/slurm_cluster.sh start|stop|status|running|env"
 [ $# -eq 1 ] || { echo "$usage" >&2; exit 2; }
-state=${BFSPH_SLURM_STATE:-/tmp/bfsph-slurm}
+state=${BFSPH_SLURM_STATE:-$(cd "$(dirname "$0")/.." && pwd)/build/slurm}
 conf=$state/slurm.conf
 socket=$state/munge/munge.socket
+# A Unix socket's path holds at most 107 bytes; a deep checkout would fail in munged's own words.
+if ((${#socket} > 100)); then
+  echo "slurm_cluster: $socket is too long for a socket; set BFSPH_SLURM_STATE to a shorter" \
+    "folder" >&2
+  exit 2
+fi
 host=$(hostname)
 daemons=(slurmd slurmctld munged)  # the order stop takes
 
@@ -153,6 +160,7 @@ case $1 in
   start) start ;;
   stop) stop ;;
   status) status ;;
+  running) for d in "${daemons[@]}"; do [ -z "$(pid_of "$d")" ] || echo "$d"; done ;;
   env) echo "export SLURM_CONF=$conf" ;;
   *) echo "$usage" >&2; exit 2 ;;
 esac

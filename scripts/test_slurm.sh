@@ -18,7 +18,6 @@ bin=$(realpath "$1")
 root=$PWD
 work=${BFSPH_TEST_SLURM_DIR:-$root/build/test-slurm}
 
-state=${BFSPH_SLURM_STATE:-/tmp/bfsph-slurm}
 cluster="bash $root/scripts/slurm_cluster.sh"
 fail() { echo "test_slurm: FAIL: $*" >&2; exit 1; }
 say() { echo "test_slurm: $*"; }
@@ -36,9 +35,7 @@ done
 cleanup() {
   $cluster stop || true
   local left
-  left=$(for d in slurmctld slurmd munged; do
-    [ -f "$state/$d.pid" ] && kill -0 "$(cat "$state/$d.pid")" 2>/dev/null && echo "$d"
-  done || true)
+  left=$($cluster running | tr '\n' ' ' || true)
   [ -z "$left" ] || echo "test_slurm: FAIL: still running: $left" >&2
 }
 trap cleanup EXIT

@@ -3,6 +3,8 @@
 # whose inputs are older than its outputs (so `make case` twice does nothing the second time).
 #   scripts/run_case.sh NAME [DX] [TEND] [BIN] [TAG] [KEY=VALUE ...]
 #   scripts/run_case.sh --folder NAME [DX] [TEND] [BIN] [TAG]   prints the run folder, runs nothing
+# "-" for DX, TEND or TAG is the same as leaving it empty (the case's own value, no tag), as in a
+# plan line of scripts/run_cases.sh.
 # KEY=VALUE pairs are --set options of the preprocessor (a TAG names the folder they go to); an
 # argument may hold several, separated by blanks, and quotes in them stay (TOML strings).
 # PLOT_TIMES=t1,t2,... in the environment: the particle plots' times (bfsph-postprocess
@@ -20,8 +22,11 @@ fi
 name=$1
 dx=${2:-}
 tend=${3:-}
+[ "$dx" = - ] && dx=
+[ "$tend" = - ] && tend=
 bin=${4:-build/bin}
 tag=${5:-}
+[ "$tag" = - ] && tag=
 shift $(( $# < 5 ? $# : 5 ))
 case_dir=geometries/$name
 [ -f "$case_dir/case.toml" ] || { echo "run_case: no case $case_dir/case.toml" >&2; exit 1; }

@@ -38,7 +38,6 @@ plan() {  # plan WHERE NAME DX TEND TAG [KEY=VALUE ...]
   local where=$1 out
   shift
   local f=("$@")
-  for k in 1 2 3; do [ "${f[$k]}" = - ] && f[$k]=; done
   out=$(bash scripts/run_case.sh --folder "${f[0]}" "${f[1]}" "${f[2]}" "$bin" "${f[3]}")
   if [ -n "${line_of[$out]:-}" ]; then
     echo "run_cases: $where: the same run folder $out as ${line_of[$out]}" >&2

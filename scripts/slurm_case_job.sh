@@ -18,8 +18,7 @@ plan=$1
 bin=$2
 line=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$plan")
 [ -n "$line" ] || { echo "slurm_case_job: $plan has no line $((SLURM_ARRAY_TASK_ID + 1))" >&2; exit 2; }
-read -r -a f <<< "$line"
-for k in 1 2 3; do [ "${f[$k]}" = - ] && f[$k]=; done
+read -r -a f <<< "$line"  # run_case.sh takes its "-" fields as empty
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
 task=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}
 echo "slurm_case_job: task $task (restart ${SLURM_RESTART_COUNT:-0}) on $(hostname) at" \

@@ -31,10 +31,8 @@ logs=runs/batch-logs
 plan=$(bash scripts/run_cases.sh --plan "$bin" "$tend" "$@")
 [ -n "$plan" ] || { echo "slurm_cases: no runs planned" >&2; exit 1; }
 
-folder_of() {  # folder_of NAME DX TEND TAG (plan fields)
-  local f=("$@") k
-  for k in 1 2 3; do [ "${f[$k]}" = - ] && f[$k]=; done
-  bash scripts/run_case.sh --folder "${f[0]}" "${f[1]}" "${f[2]}" "$bin" "${f[3]}"
+folder_of() {  # folder_of NAME DX TEND TAG (plan fields, "-" for empty)
+  bash scripts/run_case.sh --folder "$1" "$2" "$3" "$bin" "$4"
 }
 
 if $status_only; then

@@ -89,11 +89,13 @@ void check_script(const std::filesystem::path& file, std::vector<std::filesystem
     if (word == "Include") {
       std::size_t q = end;
       while (q < code.size() && std::isspace(static_cast<unsigned char>(code[q]))) ++q;
-      // The included name is the next string.
+      // A literal name is the string that opens here (its quote is kept in `code`). A computed
+      // one (Include StrCat(...)) is gmsh's to resolve; a cycle through it is not seen here.
+      if (q >= code.size() || code[q] != '"') {
+        k = end;
+        continue;
+      }
       const std::size_t index = string_index;
-      if (q >= code.size() || code.find(string_end, q) == std::string::npos ||
-          index >= strings.size())
-        throw InputError(at + "Include without a file name");
       auto included = std::filesystem::path(strings[index]);
       if (included.is_relative()) included = file.parent_path() / included;
       std::error_code ec;

@@ -257,6 +257,9 @@ TEST(BedCad, AModelInSeveralFilesIsRead) {
       "Line(4) = {4, 5};\n");
   const auto csv = read_bed_profile(dir.write("bed.csv", sill_csv), "bottom", 0.01);
   expect_same_bed(csv, read_bed_profile(main, "bottom", 0.01), 0.2);
+  // A computed name is gmsh's to resolve: it was taken for the string "b" and refused.
+  const auto computed = dir.write("computed.geo", "Include StrCat(\"b\", \"ed.geo\");\n");
+  expect_same_bed(csv, read_bed_profile(computed, "bottom", 0.01), 0.2);
 }
 
 TEST(BedCad, StatementsThatActOutsideTheModelAreRefusedBeforeGmshRunsThem) {

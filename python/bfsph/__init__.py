@@ -190,30 +190,24 @@ class Run:
     @property
     def gauges(self):
         """OUT/gauges.csv by column (t_s, then per gauge <name>_depth_m, <name>_top_m, ...)."""
-        def read():
-            data = np.genfromtxt(self._file("gauges.csv"), delimiter=",", names=True,
-                                 deletechars="", comments="#")
-            return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
-        return self._once("gauges", read)
+        return self._once("gauges", lambda: self._read_columns("gauges.csv"))
 
     @property
     def probes(self):
         """OUT/probes.csv by column: t_s, then per [[probe]] <name>_u_m_s, _v_m_s, _p_pa."""
-        def read():
-            data = np.genfromtxt(self._file("probes.csv"), delimiter=",", names=True,
-                                 deletechars="")
-            return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
-        return self._once("probes", read)
+        return self._once("probes", lambda: self._read_columns("probes.csv"))
 
     @property
     def surface(self):
         """OUT/surface.csv by column: t_s, x_m, depth_m, level_m, one row per station and time."""
-        def read():
-            data = np.genfromtxt(self._file("surface.csv"), delimiter=",", names=True)
-            return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
-        return self._once("surface", read)
+        return self._once("surface", lambda: self._read_columns("surface.csv"))
 
     # ---- helpers -------------------------------------------------------------------------------
+    def _read_columns(self, name):
+        """A CSV the postprocess wrote, by column; names kept as written (deletechars="")."""
+        data = np.genfromtxt(self._file(name), delimiter=",", names=True, deletechars="")
+        return {column: np.atleast_1d(data[column]) for column in data.dtype.names}
+
     def _read_text(self, name, dataset):
         with h5py.File(self._file(name), "r") as f:
             return _decoded(f[dataset][()])

@@ -22,7 +22,9 @@ std::vector<MonitorSeries> StepMonitors::layout() {
 void StepMonitors::record(StepLog& log, double energy_change, double density_drift,
                           const MonitorTotals& totals) {
   if (log.monitors.empty()) log.monitors = layout();
-  log.monitors[0].attributes = {{"initial_energy", initial_energy_}};
+  // Once (a restart reads the series back without it), not a vector built every step.
+  if (log.monitors[0].attributes.empty())
+    log.monitors[0].attributes = {{"initial_energy", initial_energy_}};
   const auto& b = totals.budget;
   const auto count = [](std::size_t now, std::size_t before) {
     return static_cast<double>(now - before);
